@@ -376,7 +376,8 @@ void expectSameProfile(const Profile& a, const Profile& b) {
 
 TEST(DecomposedRestart, ContinuesFromDecomposedAndSerialCheckpoints) {
   const std::string toml = std::string(kChannelNoise) + "[output.profile]\naxis = \"y\"\nbins = 5\nevery = 1\n";
-  const CaseConfig cfg = parseCase(toml, "channel_noise");
+  CaseConfig cfg = parseCase(toml, "channel_noise");
+  cfg.reorderEvery = 10;  // the continuations start with a reorder, by the cell list of the restored state
   auto advance = [](Simulation& sim, int steps) {
     for (int k = 0; k < steps; ++k) {
       sim.step();

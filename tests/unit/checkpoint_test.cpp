@@ -208,9 +208,12 @@ std::string caseName(const ::testing::TestParamInfo<NamedCase>& tp) { return tp.
 class RestartTest : public ::testing::TestWithParam<NamedCase> {};
 
 // The state after 2N steps and after N steps + checkpoint + restore into a fresh Simulation + N steps.
+// The store is laid out in cell order every N steps (neighbour.reorder_every), so the continuation
+// starts with a reorder: by the cell list of the restored state, as the uninterrupted run's.
 TEST_P(RestartTest, ContinuationIsBitwiseIdenticalWithNoiseAndLambda) {
   constexpr int kN = 15;
-  const CaseConfig c = parseCase(GetParam().toml, "restart.toml");
+  CaseConfig c = parseCase(GetParam().toml, "restart.toml");
+  c.reorderEvery = kN;
   ASSERT_GT(c.kT, 0.0);
   ASSERT_NE(c.lambda, 0.5);
   Simulation straight(c), first(c);

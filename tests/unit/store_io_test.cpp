@@ -49,6 +49,19 @@ TEST(ParticleStore, NamedFieldsTravelWithReorder) {
   }
 }
 
+// An order that is not a permutation of some of the locals (a stale cell order after a restart
+// was one) is refused before any array is touched, not read past the end.
+TEST(ParticleStore, ReorderRefusesAnIndexOutOfRangeOrRepeated) {
+  ParticleStore p;
+  for (int i = 0; i < 4; ++i) p.addLocal({Real(i), 0, 0}, {}, 1.0, static_cast<std::uint64_t>(i), ParticleType::Fluid);
+  EXPECT_THROW(p.reorder({0, 1, 4}), std::logic_error);
+  EXPECT_THROW(p.reorder({2, 2, 1}), std::logic_error);
+  EXPECT_EQ(p.nLocal(), 4u);
+  EXPECT_EQ(p.id, (std::vector<std::uint64_t>{0, 1, 2, 3}));
+  p.reorder({3, 1});  // a subset (migration): the others leave
+  EXPECT_EQ(p.id, (std::vector<std::uint64_t>{3, 1}));
+}
+
 // On a perfect periodic lattice every particle has the same neighbourhood, so the summation density is
 // uniform; for the hexagonal lattice the particle volume is sqrt(3)/2 Delta^2.
 TEST(Lattice, SquareAndHexagonalPeriodicDensityIsUniform) {

@@ -109,6 +109,10 @@ std::vector<std::string> Simulation::restore(const std::string& path) {
   time_ = h.time;
   virial_ = comm_.isRoot() ? h.virial : 0.0;  // thermo() adds the ranks' shares
   slideImagesTo(time_);  // a function of the time: nothing more of Lees-Edwards is in the checkpoint
+  // The ghosts and the cell list of the restored positions, as the uninterrupted run has them after
+  // its force pass: the next step may start with a reorder in cell order (neighbour.reorder_every).
+  // The forces are not recomputed: they come from the checkpoint.
+  buildNeighbours();
   restored_ = true;
   std::vector<std::string> warnings;
   if (profile_) {
@@ -208,17 +212,20 @@ std::optional<StressTensor> Simulation::stress(const ThermoSums& thermo) const {
   return sums[0].stress(fluidVolume());
 }
 
+void Simulation::buildNeighbours() {
+  ParticleStore& p = state_.particles;
+  auto t = timer_.time("neighbours");
+  ghosts_.build(state_.box, decomposition_, comm_, config_.cutoff, ghostBuildFields(), p);
+  cells_.build(decomposition_.localBox(), config_.cutoff, p.r, p.size(), p.nLocal());
+}
+
 void Simulation::computeForces() {
   ParticleStore& p = state_.particles;
   stressStep_ = needsStress(step_);
   PairVirial* virial = stressStep_ ? &pairVirial_ : nullptr;
-  {
-    auto t = timer_.time("neighbours");
-    ghosts_.build(state_.box, decomposition_, comm_, config_.cutoff, ghostBuildFields(), p);
-    cells_.build(decomposition_.localBox(), config_.cutoff, p.r, p.size(), p.nLocal());
-    ghostCount_ += static_cast<double>(p.nGhost());
-    evaluations_ += 1;
-  }
+  buildNeighbours();
+  ghostCount_ += static_cast<double>(p.nGhost());
+  evaluations_ += 1;
   if (config_.isDpd()) {
     auto t = timer_.time("forces");
     ghosts_.refresh(comm_, dpdForceFields(), p);

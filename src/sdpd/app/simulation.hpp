@@ -98,7 +98,8 @@ class Simulation {
   Real fluidVolume() const;
 
  private:
-  void computeForces();  // ghosts, cell list, density, pressure, pair and body forces at the current state
+  void buildNeighbours();  // ghosts and cell list of the current positions
+  void computeForces();    // ghosts, cell list, density, pressure, pair and body forces at the current state
   void reorderInCellOrder();  // lays the local particles out in the order of the current cell list
   void slideImagesTo(Real t);  // the Lees-Edwards images of the box at time t (none without [lees_edwards])
   // Whether an observable samples the stress at `step` (thermo row, profile sample, Green-Kubo): the

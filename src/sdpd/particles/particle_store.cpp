@@ -1,5 +1,7 @@
 #include "sdpd/particles/particle_store.hpp"
 
+#include <fmt/format.h>
+
 #include <stdexcept>
 
 namespace sdpd {
@@ -82,7 +84,16 @@ void ParticleStore::refreshGhosts(std::size_t from, std::size_t to) {
 }
 
 void ParticleStore::reorder(const std::vector<std::uint32_t>& order) {
-  if (nGhost() != 0 || order.size() > nLocal_) throw std::logic_error("ParticleStore::reorder: bad order");
+  if (nGhost() != 0) throw std::logic_error("ParticleStore::reorder with ghosts present");
+  // Each index at most once and below nLocal: anything else would read past the arrays or duplicate
+  // a particle (a stale order, e.g. of a cell list built before the particles changed).
+  std::vector<bool> seen(nLocal_, false);
+  for (const std::uint32_t k : order) {
+    if (k >= nLocal_ || seen[k])
+      throw std::logic_error(fmt::format("ParticleStore::reorder: index {} {} of {} local particles", k,
+                                         k >= nLocal_ ? "out of range" : "repeated", nLocal_));
+    seen[k] = true;
+  }
   forEachArray([&order](const char*, auto& array, int components, FieldPolicy) {
     const auto c = static_cast<std::size_t>(components);
     auto old = array;
