@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "sdpd/boundary/body_force.hpp"
+#include "sdpd/boundary/wall_pressure.hpp"
 #include "sdpd/config/case_reader.hpp"
 #include "sdpd/config/registry.hpp"
 #include "sdpd/core/error.hpp"
@@ -35,6 +36,8 @@ namespace {
 FieldSet ghostBuildFields() { return FieldSet::of({"r0", "r1", "r2", "id", "type", "wall"}); }
 FieldSet sdpdForceFields() { return FieldSet::of({"v0", "v1", "v2", "number_density", "pressure"}); }
 FieldSet dpdForceFields() { return FieldSet::of({"v0", "v1", "v2"}); }
+// The wall pressure stage (boundary/wall_pressure.hpp) reads the fluid's mass, number density and pressure.
+FieldSet wallPressureFields() { return FieldSet::of({"mass", "number_density", "pressure"}); }
 
 // Adds each of the stress sums over the ranks (the kinetic sum and the pair virial of every part).
 void sumOverRanks(const Communicator& comm, std::vector<StressSums>& sums) {
@@ -241,6 +244,10 @@ void Simulation::computeForces() {
     const std::size_t n = p.nLocal();
 #pragma omp parallel for schedule(static) if (n >= kMinParallelParticles)
     for (std::size_t i = 0; i < n; ++i) p.pressure[i] = pressure(eos_, p.density(i));
+    if (!state_.walls.empty()) {
+      ghosts_.refresh(comm_, wallPressureFields(), p);  // the fluid ghosts' d and P, which the walls read
+      extrapolateWallPressure(kernel_, state_.walls, config_.bodyForce, config_.cutoff, cells_, p);
+    }
     ghosts_.refresh(comm_, sdpdForceFields(), p);
   }
   {

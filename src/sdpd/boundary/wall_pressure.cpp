@@ -1,0 +1,88 @@
+#include "sdpd/boundary/wall_pressure.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "sdpd/neighbour/cell_list.hpp"
+#include "sdpd/particles/particle_store.hpp"
+
+namespace sdpd {
+namespace {
+
+// The fluid-side sums of a wall particle: sum W, sum P W, sum d W and sum rho r_wf W.
+struct WallSums {
+  Real w = 0, pw = 0, dw = 0;
+  Vec3 rhoRw;
+  void add(Real wk, Real pf, Real df, Real rhof, const Vec3& rwf) {
+    w += wk;
+    pw += pf * wk;
+    dw += df * wk;
+    rhoRw += rwf * (rhof * wk);
+  }
+  void add(const WallSums& o) {
+    w += o.w;
+    pw += o.pw;
+    dw += o.dw;
+    rhoRw += o.rhoRw;
+  }
+};
+
+// Every fluid-wall pair adds to the sums of its wall particle when that one is local (a ghost wall
+// gets its sums on its owner, from the mirror pair). Fluid particles farther than r_c from every wall
+// plane have no wall neighbour and skip their pairs.
+template <class K>
+struct WallSumsVisitor {
+  struct Accumulator {
+    std::uint32_t i;
+    bool wall, near;
+    WallSums sums;
+  };
+  K kernel;
+  const ParticleStore& p;
+  const std::vector<WallPlane>& walls;
+  Real cutoff;
+  WallSums* sums;  // per local particle
+
+  bool nearAWall(std::uint32_t i) const {
+    return std::any_of(walls.begin(), walls.end(),
+                       [&](const WallPlane& w) { return std::abs(p.r[w.axis][i] - w.position) < cutoff; });
+  }
+  Accumulator begin(std::uint32_t i) const {
+    const bool wall = p.type[i] == ParticleType::Wall;
+    return {i, wall, wall || nearAWall(i), {}};
+  }
+  void pairs(Accumulator& acc, const PairBatch& b) const {
+    if (!acc.near) return;
+    const std::uint32_t i = acc.i;
+    for (std::size_t k = 0; k < b.n; ++k) {
+      const std::uint32_t j = b.j[k];
+      const bool wallJ = p.type[j] == ParticleType::Wall;
+      if (acc.wall == wallJ) continue;  // fluid-fluid or wall-wall
+      const Real w = kernel.w(std::sqrt(b.r2[k]));
+      const Vec3 rij{b.dx[k], b.dy[k], b.dz[k]};
+      if (acc.wall) acc.sums.add(w, p.pressure[j], p.numberDensity[j], p.density(j), rij);
+      else if (j < p.nLocal()) sums[j].add(w, p.pressure[i], p.numberDensity[i], p.density(i), Vec3{} - rij);
+    }
+  }
+  Real end(std::uint32_t i, const Accumulator& acc) const {
+    if (acc.wall) sums[i].add(acc.sums);
+    return 0;
+  }
+};
+
+}  // namespace
+
+void extrapolateWallPressure(const Kernel& kernel, const std::vector<WallPlane>& walls, const Vec3& bodyAcceleration,
+                             Real cutoff, const CellList& cells, ParticleStore& p) {
+  std::vector<WallSums> sums(p.nLocal());
+  std::visit([&](const auto& k) { cells.visitPairs(WallSumsVisitor<std::decay_t<decltype(k)>>{k, p, walls, cutoff, sums.data()}); },
+             kernel);
+  for (std::size_t i = 0; i < p.nLocal(); ++i) {
+    const WallSums& s = sums[i];
+    if (p.type[i] != ParticleType::Wall || s.w <= 0) continue;
+    p.pressure[i] = (s.pw + dot(bodyAcceleration, s.rhoRw)) / s.w;
+    p.numberDensity[i] = s.dw / s.w;
+  }
+}
+
+}  // namespace sdpd
