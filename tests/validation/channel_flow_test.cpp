@@ -209,6 +209,32 @@ TEST(StartupCouette2D, WendlandC2MatchesSeries) {
   expectMatchesSeries({.drive = Drive::MovingWall, .kernel = "wendland_c2"});
 }
 
+// Lucy at r_c = 3.5 Delta, a support between the lattice's rows (an outside test's case: the steady
+// error was 1.18 % with the walls' own summation pressure, the outer wall rows pushing the fluid).
+TEST(StartupPoiseuille2D, LucyAtThreeAndAHalfSpacingsMatchesSeries) {
+  expectMatchesSeries({.kernel = "lucy", .cutoffSpacings = 3.5});
+}
+
+// The steady state stays steady: the 3D centreline velocity (Lucy, r_c = 4 Delta, 21 rows, zeta = 0)
+// at t = 1, 2 and 2.5 L^2/nu is U0 within 1 % and moves by less than 0.1 % of U0 from t = 1 to 2.5.
+// With the walls' own summation pressure it drifted: 1.014, 1.021, 1.024 U0 (an outside test).
+TEST(SteadyPoiseuille3DFull, LucyCentrelineDoesNotDrift) {
+  const Channel c{.dim = 3, .across = 21, .kernel = "lucy", .cutoffSpacings = 4};
+  Simulation sim(parseCase(caseToml(c), "channel.toml"));
+  const Reference ref = reference(c);
+  const double u0 = analytic::poiseuilleCentreline(kForce, kNu, kWidth);
+  std::vector<double> centre;
+  for (double t : {1.0, 2.0, 2.5}) {
+    while (sim.time() < t - 0.5 * sim.dt()) sim.step();
+    ProfileComparison now(c.across, kWidth);
+    now.sample(sim.allParticles(), ref, sim.time());
+    centre.push_back(now.simulated(c.across / 2) / u0);
+    fmt::print("{}: t = {}: centreline v_x / U0 = {:.5f}\n", setup(c), t, centre.back());
+    report::expectNear(fmt::format("centreline v_x / U₀ at t ν/L² = {}", t), centre.back(), 1.0, 0.01);
+  }
+  report::expectBelow("|v_c(2.5) - v_c(1)| / U₀", std::abs(centre.back() - centre.front()), 1e-3);
+}
+
 // The 2D viscous coefficients a = 2 eta, b = 0 (SPEC 1.3) give shear viscosity eta: the steady
 // centreline velocity is U0 = g L^2/(8 nu). LAMMPS's a = b = 5 eta/3 would give 25 eta/24, i.e. a
 // centreline velocity 4 % low. An odd number of rows puts one on the centreline y = L/2.
