@@ -410,6 +410,42 @@ TEST(DecomposedRestart, ContinuesFromDecomposedAndSerialCheckpoints) {
   }
 }
 
+// A restart at a reorder step after particles changed rank: the continuation reorders each rank's
+// store by the cell list of its restored particles (a stale one, of the constructor's particles, read
+// past the arrays or lost and duplicated particles). The thermal motion of the noisy channel changes
+// the number of particles on each rank.
+TEST(DecomposedRestart, AtAReorderStepAfterMigration) {
+  std::string hot = kChannelNoise;
+  hot.replace(hot.find("kT = 1e-4"), 9, "kT = 1e-2");  // hot enough to melt the lattice
+  CaseConfig cfg = parseCase(hot, "channel_noise_hot");
+  constexpr int kLeg = 30;
+  cfg.reorderEvery = kLeg;
+  Simulation reference(cfg, Communicator::self());
+  for (int k = 0; k < 2 * kLeg; ++k) reference.step();
+  const std::string path = sharedDir("restart_reorder") + "/checkpoint.h5";
+  bool migrated = false;  // some rank holds more or fewer particles than at the start
+  {
+    Simulation first(cfg, Communicator::world());
+    auto localIds = [&first] {
+      const ParticleStore& p = first.particles();
+      std::vector<std::uint64_t> ids(p.id.begin(), p.id.begin() + static_cast<std::ptrdiff_t>(p.nLocal()));
+      std::sort(ids.begin(), ids.end());
+      return ids;
+    };
+    const std::vector<std::uint64_t> initial = localIds();
+    for (int k = 0; k < kLeg; ++k) first.step();
+    migrated = Communicator::world().max(localIds().size() != initial.size() ? 1 : 0) != 0;
+    first.writeCheckpoint(path);
+  }
+  if (Communicator::world().size() > 1) {
+    EXPECT_TRUE(migrated) << "no rank's particle count changed before the checkpoint";
+  }
+  Simulation continued(cfg, Communicator::world());
+  continued.restore(path);
+  for (int k = 0; k < kLeg; ++k) continued.step();
+  expectSameParticles(continued.allParticles(), reference.particles(), 1e-10);
+}
+
 // The command's outputs on several ranks: one thermo.csv, profile, snapshots, trajectory and
 // checkpoint written by rank 0, the same (to printed precision) as the serial run's.
 TEST(DecomposedRun, WritesTheOutputsOfTheWholeSystem) {
