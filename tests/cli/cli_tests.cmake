@@ -43,6 +43,21 @@ endforeach()
 
 sdpd_cli_output(cli.version "^sdpd [0-9]+\\.[0-9]+\\.[0-9]+ \\(" --version)
 sdpd_cli_output(cli.help "Examples:.*sdpd run examples/poiseuille_2d/case.toml.*sdpd check case.toml" --help)
+sdpd_cli_expect(cli.version_exit_code 0 "^sdpd [0-9]+\\.[0-9]+\\.[0-9]+ \\(" --version)
+sdpd_cli_expect(cli.help_exit_code 0 "Examples:.*Exit codes: 0 done" run --help)
+
+# A command-line error exits with 2 (not CLI11's own codes) and says "error:", naming what is wrong.
+sdpd_cli_expect(cli.unknown_command 2 "^error: unknown command 'frobnicate': expected run or check\nRun with --help" frobnicate)
+sdpd_cli_expect(cli.no_command 2 "^error: expected a command: run or check\n" --verbose)
+sdpd_cli_expect(cli.unknown_option 2 "^error: The following argument was not expected: --bogus\n" check ${SDPD_EXAMPLE} --bogus)
+sdpd_cli_expect(cli.missing_case 2 "^error: case is required\n" run)
+sdpd_cli_expect(cli.missing_option_value 2 "^error: --out: 1 required TEXT missing\n" run ${SDPD_EXAMPLE} --out)
+
+# --out: a directory that cannot be made is an I/O error (1); an empty --out (exit code 2) is in
+# io_faults_test.py, as CMake drops empty arguments.
+sdpd_cli_expect(cli.out_not_a_directory 1
+  "^error: --out 'README.md/out': cannot create the output directory: Not a directory\n$"
+  run ${SDPD_EXAMPLE} --out README.md/out --set time.steps=1)
 
 # The example is valid, and check prints the resolved configuration and the derived numbers.
 sdpd_cli_expect(cli.check_example 0
@@ -59,6 +74,9 @@ sdpd_cli_expect(cli.set_unknown_section 2 "error: --set solver.type=x: solver = 
   check ${SDPD_EXAMPLE} --set solver.type=x)
 sdpd_cli_expect(cli.set_bad_value 2 "error: --set kernel.cutoff=0.01: kernel.cutoff = 0.01: must be larger than lattice.spacing"
   check ${SDPD_EXAMPLE} --set kernel.cutoff=0.01)
+sdpd_cli_expect(cli.set_integer_out_of_range 2
+  "^error: --set time.steps=99999999999999999999: time.steps = 99999999999999999999: out of range: must be an integer in \\[0, 1125899906842624\\]\n$"
+  check ${SDPD_EXAMPLE} --set time.steps=99999999999999999999)
 sdpd_cli_expect(cli.set_malformed 2 "error: --set time.steps: expected key.path=value"
   check ${SDPD_EXAMPLE} --set time.steps)
 
@@ -72,19 +90,24 @@ sdpd_cli_expect(cli.missing_file 2 "error: no/such/case.toml: cannot open the ca
 # --restart from a file that is not there, or not a checkpoint: exit code 1, before anything is written.
 sdpd_cli_expect(cli.restart_missing_checkpoint 1 "error: no/such/checkpoint.h5: no such checkpoint file"
   run ${SDPD_EXAMPLE} --out ${CMAKE_CURRENT_BINARY_DIR}/restart_missing --restart no/such/checkpoint.h5)
+sdpd_cli_expect(cli.restart_directory 1 "^error: tests: a directory, not a checkpoint file \\(give DIR/checkpoint.h5\\)\n$"
+  run ${SDPD_EXAMPLE} --out ${CMAKE_CURRENT_BINARY_DIR}/restart_directory --restart tests)
+sdpd_cli_expect(cli.restart_device 1 "^error: /dev/zero: not a regular file \\(a device, pipe or socket\\), not a checkpoint file\n$"
+  run ${SDPD_EXAMPLE} --out ${CMAKE_CURRENT_BINARY_DIR}/restart_device --restart /dev/zero)
 sdpd_cli_expect(cli.restart_not_a_checkpoint 1 "error: ${SDPD_EXAMPLE}: not an sdpd checkpoint"
   run ${SDPD_EXAMPLE} --out ${CMAKE_CURRENT_BINARY_DIR}/restart_not_a_checkpoint --restart ${SDPD_EXAMPLE})
 
 # Scripts with h5py (Debian python3-h5py) at /usr/bin/python3: the H5MD trajectory and restart
-# (layout, shapes, steps, values against the VTP snapshots, continuation identical to one run), and
-# crash safety (SIGKILL during a checkpoint write, SIGTERM, SIGINT). A few seconds each: label quick.
+# (layout, shapes, steps, values against the VTP snapshots, continuation identical to one run),
+# crash safety (SIGKILL during a checkpoint write, SIGTERM, SIGINT), and faults of the output files (a full
+# disk, a damaged trajectory frame, a foreign thermo.csv). A few seconds each: label quick.
 find_program(SDPD_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
 if(SDPD_PYTHON)
   execute_process(COMMAND ${SDPD_PYTHON} -c "import h5py, numpy, matplotlib" RESULT_VARIABLE SDPD_H5PY_RC
                   OUTPUT_QUIET ERROR_QUIET)
 endif()
 if(SDPD_PYTHON AND SDPD_H5PY_RC EQUAL 0)
-  foreach(script IN ITEMS h5md_trajectory:h5md_test crash_restart:crash_test)
+  foreach(script IN ITEMS h5md_trajectory:h5md_test crash_restart:crash_test io_faults:io_faults_test)
     string(REPLACE ":" ";" parts ${script})
     list(GET parts 0 name)
     list(GET parts 1 file)

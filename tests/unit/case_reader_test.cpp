@@ -57,7 +57,8 @@ const BrokenCase kBroken[] = {
     {"huge_wall.toml", 10, "walls[0].thickness = 1e+300", "at most 4e+09 particles"},
     {"inf_box.toml", 4, "system.box[0] = -inf", "a finite number"},
     {"inf_value.toml", 7, "fluid.eos.sound_speed = inf", "a finite number"},
-    {"integer_overflow.toml", 6, "TOML syntax error", "'99999999999999999999999' is not representable in 64 bits"},
+    {"integer_overflow_negative.toml", 4, "system.seed = -99_999_999_999_999_999_999", "out of range: must be an integer in [0, 9223372036854775807]"},
+    {"integer_overflow.toml", 6, "time.steps = 99999999999999999999999", "out of range: must be an integer in [0, 1125899906842624]"},
     {"lambda_out_of_range.toml", 6, "time.lambda = 2.0", "in [0, 1]"},
     {"long_line.toml", 2, "a line of 100001 characters", "limited to 4096 characters"},
     {"maxwell_boltzmann_zero_kT.toml", 8, "initial.velocity = 'maxwell_boltzmann'", "needs fluid.kT > 0"},
@@ -249,6 +250,13 @@ TEST(CaseReader, SetErrorsNameTheOverride) {
   EXPECT_EQ(msgOf("time.stepz=5").rfind("--set time.stepz=5: time.stepz = 5: unknown key", 0), 0u) << msgOf("time.stepz=5");
   EXPECT_EQ(msgOf("solver.type=x").rfind("--set solver.type=x: solver = {...}: unknown section", 0), 0u);
   EXPECT_EQ(msgOf("time.steps=-1").rfind("--set time.steps=-1: time.steps = -1: must be an integer", 0), 0u);
+  EXPECT_EQ(msgOf("time.steps=99999999999999999999")
+                .rfind("--set time.steps=99999999999999999999: time.steps = 99999999999999999999: out of range: must be an "
+                       "integer in [0, 1125899906842624]", 0), 0u)
+      << msgOf("time.steps=99999999999999999999");
+  EXPECT_EQ(msgOf("fluid.kT=99999999999999999999").rfind("--set fluid.kT=99999999999999999999: fluid.kT = "
+                                                         "99999999999999999999: expected a number, got an integer beyond 64 bits", 0), 0u)
+      << msgOf("fluid.kT=99999999999999999999");
   EXPECT_EQ(msgOf("kernel.type=gauss").rfind("--set kernel.type=gauss: kernel.type = 'gauss': unknown name", 0), 0u);
   EXPECT_EQ(msgOf("time.steps").rfind("--set time.steps: expected key.path=value", 0), 0u);
   EXPECT_EQ(msgOf("system=3").rfind("--set system=3: system = 3: expected a table", 0), 0u);

@@ -49,6 +49,16 @@ void installStopHandlers() {
 
 const char* signalName(int sig) { return sig == SIGINT ? "SIGINT" : sig == SIGTERM ? "SIGTERM" : "a signal"; }
 
+// The message of a command-line error. CLI11 says "A subcommand is required" also when the command
+// word is misspelt (it is then left over as an extra argument): name the word and the commands.
+std::string usageError(const CLI::App& app, const CLI::ParseError& e) {
+  if (!app.get_subcommands().empty()) return e.what();
+  const std::vector<std::string> rest = app.remaining();
+  if (!rest.empty() && !rest.front().starts_with('-'))
+    return fmt::format("unknown command '{}': expected run or check", rest.front());
+  return "expected a command: run or check";
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -77,9 +87,11 @@ int main(int argc, char** argv) {
 
   try {
     app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    if (!world.isRoot()) return e.get_exit_code();
-    return app.exit(e);
+  } catch (const CLI::Success& e) {  // --help, --version: printed, exit code 0
+    return world.isRoot() ? app.exit(e) : 0;
+  } catch (const CLI::ParseError& e) {  // CLI11's own exit codes (100+) are not sdpd's: a bad option is 2
+    if (world.isRoot()) fmt::print(stderr, "error: {}\nRun with --help for more information.\n", usageError(app, e));
+    return 2;
   }
   // Errors before the run are the same on every rank (all read the same files) and end each one
   // normally; an error during the run may come from one rank only, and ends all ranks (MPI_Abort).
@@ -94,6 +106,7 @@ int main(int argc, char** argv) {
     return code;
   };
   try {
+    if (run->parsed() && outDir.empty()) throw sdpd::ConfigError("--out '': an empty path; give the output directory (default: out)");
     const sdpd::CaseConfig cfg = sdpd::readCaseFile(casePath, sets);
     if (check->parsed()) {
       if (world.isRoot()) fmt::print("{}\n# derived\n{}", sdpd::resolvedCaseToml(cfg), sdpd::summarize(cfg).text());

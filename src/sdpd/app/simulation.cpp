@@ -316,6 +316,13 @@ std::string thermoHeader() {
   return "step,time,kT,kinetic_energy,px,py,pz,density_mean,density_min,density_max,max_speed,pressure,"
          "sigma_xy,sigma_xz,sigma_yz,sigma_yx,sigma_zx,sigma_zy,N1,N2\n";
 }
+// RunOptions::outDir is the --out option; std::filesystem's own message would name neither.
+void createOutputDirectory(const std::string& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw IoError(fmt::format("--out '{}': cannot create the output directory: {}", dir, ec.message()));
+}
+
 std::string thermoRow(const ThermoSample& s) {
   const Tensor3& t = s.stress;  // sigma_ab = t[3 a + b]
   return fmt::format("{},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},"
@@ -357,9 +364,15 @@ RunResult Simulation::run(const RunOptions& opts) {
     if (!quiet) fmt::print("the checkpoint is at step {} = time.steps: nothing to run\n", step_);
     return {step_, 0, {}};
   }
+  // A restart continues the outputs of the earlier run from the checkpoint's step: later rows and
+  // frames (written after the checkpoint) are dropped and written again. thermo.csv is opened first:
+  // a restart refused for a foreign thermo.csv has written nothing, resolved.toml included.
   const fs::path out(opts.outDir);
+  const std::string thermoPath = (out / "thermo.csv").string();
+  std::optional<CsvLog> thermoLog;
   if (root) {
-    fs::create_directories(opts.outDir);
+    createOutputDirectory(opts.outDir);
+    thermoLog.emplace(restored_ ? CsvLog::resume(thermoPath, thermoHeader(), step_) : CsvLog::create(thermoPath, thermoHeader()));
     writeFileAtomically((out / "resolved.toml").string(), resolvedCaseToml(config_));
   }
   if (!quiet) fmt::print("{}", summary_.text());
@@ -369,11 +382,6 @@ RunResult Simulation::run(const RunOptions& opts) {
   }
   if (!quiet && restored_) fmt::print("continuing from step {} (t = {:.10g})\n", step_, time_);
 
-  // A restart continues the outputs of the earlier run from the checkpoint's step: later rows and
-  // frames (written after the checkpoint) are dropped and written again.
-  const std::string thermoPath = (out / "thermo.csv").string();
-  std::optional<CsvLog> thermoLog;
-  if (root) thermoLog.emplace(restored_ ? CsvLog::resume(thermoPath, thermoHeader(), step_) : CsvLog::create(thermoPath, thermoHeader()));
   auto logThermo = [&] {
     const ThermoSample th = thermo();
     if (root) thermoLog->append(thermoRow(th));

@@ -46,6 +46,23 @@ std::string show(Real x) {
   return s.find_first_of(".en") == std::string::npos ? s + ".0" : s;
 }
 
+// A decimal integer literal beyond 64 bits. TOML cannot hold it: the case file's literal is quoted
+// before parsing (quoteOverflowingInteger) and a --set value falls back to a string, so that the
+// key that reads it can say which integers it allows.
+bool isOverflowingInteger(std::string_view text) {
+  std::string digits;
+  for (std::size_t k = 0; k < text.size(); ++k)
+    if (text[k] != '_' && !(k == 0 && text[k] == '+')) digits.push_back(text[k]);
+  if (digits.empty() || digits.find_first_not_of("-0123456789") != std::string::npos) return false;
+  std::int64_t x = 0;
+  return std::from_chars(digits.data(), digits.data() + digits.size(), x).ec == std::errc::result_out_of_range;
+}
+
+bool isOverflowingInteger(const toml::node& n) {
+  const auto s = n.value_exact<std::string>();
+  return s && isOverflowingInteger(*s);
+}
+
 // A node's value as the user wrote it, shortened: numbers in their shortest form, tables elided.
 std::string show(const toml::node& n) {
   std::string s;
@@ -59,6 +76,8 @@ std::string show(const toml::node& n) {
     s = fmt::format("[{}]", fmt::join(items, ", "));
   } else if (n.is_table()) {
     s = "{...}";
+  } else if (isOverflowingInteger(n)) {
+    s = *n.value_exact<std::string>();
   } else {
     std::ostringstream o;
     n.visit([&o](const auto& v) { o << v; });
@@ -75,6 +94,7 @@ std::string show(const Vec3& v, int dim) {
 }
 
 const char* typeName(const toml::node& n) {
+  if (isOverflowingInteger(n)) return "an integer beyond 64 bits";
   switch (n.type()) {
     case toml::node_type::string: return "a string";
     case toml::node_type::integer: return "an integer";
@@ -130,7 +150,8 @@ class Section {
     const toml::node* n = take(key);
     if (!n) return def;
     auto i = n->value_exact<int64_t>();
-    if (!i) fail(*n, key, fmt::format("expected an integer, got {}", typeName(*n)));
+    if (!i && !isOverflowingInteger(*n)) fail(*n, key, fmt::format("expected an integer, got {}", typeName(*n)));
+    if (!i) fail(*n, key, fmt::format("out of range: must be an integer in [{}, {}]", lo, hi));
     if (*i < lo || *i > hi) fail(*n, key, fmt::format("must be an integer in [{}, {}]", lo, hi));
     return static_cast<long>(*i);
   }
@@ -779,13 +800,46 @@ ParticleCount countParticles(const CaseConfig& c) {
   return pc;
 }
 
+namespace {
+
+// The offset of line `line` (1-based) in `text`, or npos.
+std::size_t lineStart(std::string_view text, std::size_t line) {
+  std::size_t at = 0;
+  for (; line > 1 && at != std::string_view::npos; --line) {
+    at = text.find('\n', at);
+    if (at != std::string_view::npos) ++at;
+  }
+  return at;
+}
+
+// If the parse error `e` follows an integer literal beyond 64 bits (toml++ reports the position just
+// after the literal), quotes that literal in `text` (see isOverflowingInteger) and returns true.
+bool quoteOverflowingInteger(std::string& text, const toml::parse_error& e) {
+  const std::size_t begin = lineStart(text, e.source().begin.line);
+  if (begin == std::string::npos || e.source().begin.column < 1) return false;
+  const std::size_t to = std::min(text.size(), begin + e.source().begin.column - 1);
+  std::size_t from = to;
+  while (from > begin && std::string_view("+-_0123456789").find(text[from - 1]) != std::string_view::npos) --from;
+  if (!isOverflowingInteger(std::string_view(text).substr(from, to - from))) return false;
+  text.insert(to, 1, '"');
+  text.insert(from, 1, '"');
+  return true;
+}
+
+}  // namespace
+
 CaseConfig parseCase(std::string_view text, const std::string& sourceName, const std::vector<std::string>& overrides) {
   checkLineLengths(text, sourceName);
+  std::string source(text);
   toml::table doc;
-  try {
-    doc = toml::parse(text, std::string_view(sourceName));
-  } catch (const toml::parse_error& e) {
-    throw ConfigError(fmt::format("{}:{}: TOML syntax error: {}", sourceName, e.source().begin.line, e.description()));
+  for (bool parsed = false; !parsed;) {
+    try {
+      doc = toml::parse(source, std::string_view(sourceName));
+      parsed = true;
+    } catch (const toml::parse_error& e) {
+      if (!quoteOverflowingInteger(source, e))
+        throw ConfigError(fmt::format("{}:{}: TOML syntax error: {}", sourceName, e.source().begin.line, e.description()));
+    }
   }
   return readDocument(doc, sourceName, overrides);
 }

@@ -183,6 +183,20 @@ void verifyHeader(const std::string& path) {
     throw IoError(fmt::format("{}: the file does not match the checksum in its header: it is corrupt", path));
 }
 
+// A path that is there but is a directory or a device is named as such, not as missing.
+void requireRegularFile(const std::string& path) {
+  std::error_code ec;
+  const std::filesystem::file_status st = std::filesystem::status(path, ec);
+  if (st.type() == std::filesystem::file_type::regular) return;
+  if (st.type() == std::filesystem::file_type::directory)
+    throw IoError(fmt::format("{}: a directory, not a checkpoint file (give DIR/checkpoint.h5)", path));
+  if (std::filesystem::exists(st))
+    throw IoError(fmt::format("{}: not a regular file (a device, pipe or socket), not a checkpoint file", path));
+  if (ec && ec != std::errc::no_such_file_or_directory)
+    throw IoError(fmt::format("{}: cannot read the checkpoint file: {}", path, ec.message()));
+  throw IoError(fmt::format("{}: no such checkpoint file", path));
+}
+
 }  // namespace
 
 void sealCheckpoint(const std::string& path) {
@@ -198,66 +212,80 @@ void sealCheckpoint(const std::string& path) {
   if (!f) throw IoError(fmt::format("{}: cannot write the checkpoint header", path));
 }
 
+namespace {
+
+void writeCheckpointFile(const std::string& tmp, const CheckpointHeader& h, const ParticleStore& p,
+                         const Profile* profile) {
+  h5::File file = h5::File::create(tmp, true, kCheckpointHeaderBytes);
+  HashedWriter w(file.get());
+  w.scalar<std::int64_t>("run/step", h.step);
+  w.scalar<double>("run/time", h.time);
+  w.scalar<double>("run/dt", h.dt);
+  w.scalar<std::uint64_t>("run/seed", h.seed);
+  w.scalar<double>("run/virial", h.virial);
+  w.scalar<std::int32_t>("system/dimension", h.box.dim);
+  const std::vector<std::uint8_t> periodic{h.box.periodic[0], h.box.periodic[1], h.box.periodic[2]};
+  w.write("system/periodic", periodic, {3});
+  w.write("system/box_lo", std::vector<Real>{h.box.lo.x, h.box.lo.y, h.box.lo.z}, {3});
+  w.write("system/box_hi", std::vector<Real>{h.box.hi.x, h.box.hi.y, h.box.hi.z}, {3});
+
+  const std::size_t n = p.nLocal();
+  const std::vector<hsize_t> perParticle{n}, perAxis{3, n};
+  auto head = [n](const auto& v) { return std::span(v.data(), n); };
+  w.write("particles/position", rows(p.r, n), perAxis);
+  w.write("particles/velocity", rows(p.v, n), perAxis);
+  w.write("particles/force", rows(p.f, n), perAxis);
+  w.write<Real>("particles/mass", head(p.mass), perParticle);
+  w.write<Real>("particles/number_density", head(p.numberDensity), perParticle);
+  w.write<Real>("particles/pressure", head(p.pressure), perParticle);
+  w.write<std::uint64_t>("particles/id", head(p.id), perParticle);
+  std::vector<std::uint8_t> type(n);
+  for (std::size_t i = 0; i < n; ++i) type[i] = static_cast<std::uint8_t>(p.type[i]);
+  w.write("particles/type", type, perParticle);
+  w.write<std::int32_t>("particles/wall", head(p.wall), perParticle);
+  for (const auto& [name, f] : p.fields()) {
+    if (f.policy != FieldPolicy::Persistent) continue;
+    const auto comps = static_cast<std::size_t>(f.components);
+    w.write<Real>(kFieldPrefix + name, std::span(f.data.data(), n * comps), {n, comps});
+  }
+
+  if (profile) {
+    const Profile::Sums& s = profile->sums();
+    const std::vector<hsize_t> bins{s.count.size()}, vecs{s.count.size(), 3};
+    w.scalar<std::int32_t>("observables/profile/axis", profile->axis());
+    w.scalar<std::int64_t>("observables/profile/samples", s.samples);
+    w.write("observables/profile/count", s.count, bins);
+    w.write("observables/profile/mass", s.mass, bins);
+    w.write("observables/profile/mass_density", s.massDensity, bins);
+    w.write("observables/profile/mv", flatten(s.mv), vecs);
+    w.write("observables/profile/mv2", flatten(s.mv2), vecs);
+    w.write("observables/profile/stress", flattenStress(s.stress), {s.count.size(), kStressSums});
+  }
+  w.text("case/resolved_toml", h.caseToml);
+
+  const hid_t root = file.get();
+  h5::writeAttribute(root, "format", std::string(kFormat));
+  h5::writeAttribute<std::int32_t>(root, "format_version", kCheckpointFormatVersion);
+  h5::writeAttribute(root, "sdpd_version", std::string(SDPD_VERSION));
+  h5::writeAttribute(root, "sdpd_git", std::string(SDPD_GIT_HASH));
+  h5::writeAttribute<std::uint64_t>(root, kChecksumAttribute, w.checksum());
+  file.close();
+}
+
+}  // namespace
+
 void writeCheckpoint(const std::string& path, const CheckpointHeader& h, const ParticleStore& p,
                      const Profile* profile) {
   const std::string tmp = temporaryPath(path);
-  {
-    h5::File file = h5::File::create(tmp, true, kCheckpointHeaderBytes);
-    HashedWriter w(file.get());
-    w.scalar<std::int64_t>("run/step", h.step);
-    w.scalar<double>("run/time", h.time);
-    w.scalar<double>("run/dt", h.dt);
-    w.scalar<std::uint64_t>("run/seed", h.seed);
-    w.scalar<double>("run/virial", h.virial);
-    w.scalar<std::int32_t>("system/dimension", h.box.dim);
-    const std::vector<std::uint8_t> periodic{h.box.periodic[0], h.box.periodic[1], h.box.periodic[2]};
-    w.write("system/periodic", periodic, {3});
-    w.write("system/box_lo", std::vector<Real>{h.box.lo.x, h.box.lo.y, h.box.lo.z}, {3});
-    w.write("system/box_hi", std::vector<Real>{h.box.hi.x, h.box.hi.y, h.box.hi.z}, {3});
-
-    const std::size_t n = p.nLocal();
-    const std::vector<hsize_t> perParticle{n}, perAxis{3, n};
-    auto head = [n](const auto& v) { return std::span(v.data(), n); };
-    w.write("particles/position", rows(p.r, n), perAxis);
-    w.write("particles/velocity", rows(p.v, n), perAxis);
-    w.write("particles/force", rows(p.f, n), perAxis);
-    w.write<Real>("particles/mass", head(p.mass), perParticle);
-    w.write<Real>("particles/number_density", head(p.numberDensity), perParticle);
-    w.write<Real>("particles/pressure", head(p.pressure), perParticle);
-    w.write<std::uint64_t>("particles/id", head(p.id), perParticle);
-    std::vector<std::uint8_t> type(n);
-    for (std::size_t i = 0; i < n; ++i) type[i] = static_cast<std::uint8_t>(p.type[i]);
-    w.write("particles/type", type, perParticle);
-    w.write<std::int32_t>("particles/wall", head(p.wall), perParticle);
-    for (const auto& [name, f] : p.fields()) {
-      if (f.policy != FieldPolicy::Persistent) continue;
-      const auto comps = static_cast<std::size_t>(f.components);
-      w.write<Real>(kFieldPrefix + name, std::span(f.data.data(), n * comps), {n, comps});
-    }
-
-    if (profile) {
-      const Profile::Sums& s = profile->sums();
-      const std::vector<hsize_t> bins{s.count.size()}, vecs{s.count.size(), 3};
-      w.scalar<std::int32_t>("observables/profile/axis", profile->axis());
-      w.scalar<std::int64_t>("observables/profile/samples", s.samples);
-      w.write("observables/profile/count", s.count, bins);
-      w.write("observables/profile/mass", s.mass, bins);
-      w.write("observables/profile/mass_density", s.massDensity, bins);
-      w.write("observables/profile/mv", flatten(s.mv), vecs);
-      w.write("observables/profile/mv2", flatten(s.mv2), vecs);
-      w.write("observables/profile/stress", flattenStress(s.stress), {s.count.size(), kStressSums});
-    }
-    w.text("case/resolved_toml", h.caseToml);
-
-    const hid_t root = file.get();
-    h5::writeAttribute(root, "format", std::string(kFormat));
-    h5::writeAttribute<std::int32_t>(root, "format_version", kCheckpointFormatVersion);
-    h5::writeAttribute(root, "sdpd_version", std::string(SDPD_VERSION));
-    h5::writeAttribute(root, "sdpd_git", std::string(SDPD_GIT_HASH));
-    h5::writeAttribute<std::uint64_t>(root, kChecksumAttribute, w.checksum());
-    file.close();
+  try {
+    writeCheckpointFile(tmp, h, p, profile);
+    sealCheckpoint(tmp);
+  } catch (const IoError&) {
+    // A failed write (a full disk) leaves the previous checkpoint; the partial one would only take space.
+    std::error_code ec;
+    std::filesystem::remove(tmp, ec);
+    throw;
   }
-  sealCheckpoint(tmp);
   replaceFile(tmp, path, true);
 }
 
@@ -265,7 +293,7 @@ Checkpoint Checkpoint::read(const std::string& path) {
   Checkpoint ck;
   ck.path_ = path;
   {
-    if (!std::filesystem::is_regular_file(path)) throw IoError(fmt::format("{}: no such checkpoint file", path));
+    requireRegularFile(path);
     verifyHeader(path);
     h5::File file = h5::File::open(path, false);
     const hid_t root = file.get();

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <bit>
 #include <cstdlib>
 #include <filesystem>
 #include <functional>
@@ -11,6 +12,7 @@
 #include "sdpd/core/error.hpp"
 #include "sdpd/domain/box.hpp"
 #include "sdpd/io/atomic_file.hpp"
+#include "sdpd/io/fnv1a64.hpp"
 #include "sdpd/io/hdf5_file.hpp"
 #include "sdpd/particles/particle_store.hpp"
 
@@ -46,6 +48,8 @@ const FieldDef& fieldDef(const std::string& name) {
 }
 
 const std::string kGroup = "particles/all";
+// One FNV-1a checksum per frame (frameChecksum), verified when a restart continues the file.
+const std::string kFrameChecksums = "parameters/sdpd/frame_fnv1a64";
 
 // The local particles in order of increasing global id.
 std::vector<std::size_t> idOrder(const ParticleStore& p) {
@@ -87,7 +91,14 @@ struct H5mdWriter::Impl {
   std::size_t n = 0;
   std::vector<const FieldDef*> defs;  // in case-file order
   std::vector<Series> series;
+  h5::Handle checksums;       // kFrameChecksums
   std::vector<double> times;  // of the frames written
+
+  // Adds series s's part of a frame to its checksum: the element's name, step, time and values.
+  static void addToChecksum(Fnv1a64& h, const Series& s, std::int64_t step, double time, std::span<const Real> values) {
+    h.add(std::string_view(s.def->element)).add(static_cast<std::uint64_t>(step)).add(std::bit_cast<std::uint64_t>(time));
+    h.add(std::span(reinterpret_cast<const unsigned char*>(values.data()), values.size_bytes()));
+  }
 
   Impl(const std::string& d, const std::string& nm, const std::vector<std::string>& fields, const Box& box,
        const ParticleStore& p)
@@ -106,6 +117,7 @@ struct H5mdWriter::Impl {
       series.push_back({f, components(*f), h5::openDataset(file.get(), g + "/value"), h5::openDataset(file.get(), g + "/step"),
                         h5::openDataset(file.get(), g + "/time")});
     }
+    checksums = h5::openDataset(file.get(), kFrameChecksums);
   }
 
   void create(const Box& box, const ParticleStore& p, const std::string& caseToml) {
@@ -162,6 +174,7 @@ struct H5mdWriter::Impl {
       }
     }
     h5::writeStringDataset(root, "parameters/sdpd/resolved_toml", caseToml);
+    h5::createSeries<std::uint64_t>(root, kFrameChecksums, {}, {1024});
     openSeries();
     file.flush();
     writeXdmf();
@@ -185,35 +198,64 @@ struct H5mdWriter::Impl {
           "move the file away or run with another --out",
           h5Path, fmt::join(present, ", "), shape.size() == 3 ? shape[1] : 0, shape.size() == 3 ? shape[2] : 0,
           fmt::join(wanted, ", "), n, dim));
+    if (!h5::exists(root, kFrameChecksums))
+      throw IoError(fmt::format("{}: no frame checksums ({}; written by an older sdpd)", h5Path, kFrameChecksums));
     openSeries();
     std::vector<hsize_t> kept;
     for (Series& s : series) {
       const std::vector<std::int64_t> steps = h5::readDataset<std::int64_t>(s.step.get());
-      const auto keep = static_cast<hsize_t>(std::upper_bound(steps.begin(), steps.end(), step) - steps.begin());
       if (h5::shape(s.value.get())[0] != steps.size() || h5::shape(s.time.get())[0] != steps.size())
         throw IoError(fmt::format("{}: {} has {} steps and {} values", h5Path, s.def->element, steps.size(),
                                   h5::shape(s.value.get())[0]));
-      h5::resize(s.value.get(), keep);
-      h5::resize(s.step.get(), keep);
-      h5::resize(s.time.get(), keep);
-      kept.push_back(keep);
+      kept.push_back(static_cast<hsize_t>(std::upper_bound(steps.begin(), steps.end(), step) - steps.begin()));
     }
     if (std::adjacent_find(kept.begin(), kept.end(), std::not_equal_to<>()) != kept.end())
       throw IoError(fmt::format("{}: its fields have different numbers of frames up to step {}", h5Path, step));
+    const hsize_t keep = kept.empty() ? 0 : kept.front();
+    verifyFrames(keep);
+    for (Series& s : series)
+      for (const h5::Handle* d : {&s.value, &s.step, &s.time}) h5::resize(d->get(), keep);
+    h5::resize(checksums.get(), keep);
     times = h5::readDataset<double>(h5::openDataset(root, kGroup + "/position/time").get());
     file.flush();
     writeXdmf();
+  }
+
+  // Checks frames [0, frames) against their checksums: a flipped byte is reported, not continued.
+  void verifyFrames(hsize_t frames) const {
+    const std::vector<std::uint64_t> stored = h5::readDataset<std::uint64_t>(checksums.get());
+    if (stored.size() < frames)
+      throw IoError(fmt::format("{}: {} frames and {} frame checksums", h5Path, frames, stored.size()));
+    std::vector<std::vector<std::int64_t>> steps;
+    std::vector<std::vector<double>> stamps;
+    for (const Series& s : series) {
+      steps.push_back(h5::readDataset<std::int64_t>(s.step.get()));
+      stamps.push_back(h5::readDataset<double>(s.time.get()));
+    }
+    for (hsize_t k = 0; k < frames; ++k) {
+      Fnv1a64 h;
+      for (std::size_t j = 0; j < series.size(); ++j)
+        addToChecksum(h, series[j], steps[j][k], stamps[j][k], h5::readItem<Real>(series[j].value.get(), k));
+      if (h.value() != stored[k])
+        throw IoError(fmt::format("{}: frame {} (step {}) does not match its checksum: the file is corrupt", h5Path, k,
+                                  steps.front()[k]));
+    }
   }
 
   void write(const ParticleStore& p, long step, double time) {
     if (p.nLocal() != n) throw std::logic_error("H5mdWriter: the number of particles changed");
     const std::vector<std::size_t> order = idOrder(p);
     const std::int64_t s64 = step;
+    Fnv1a64 checksum;
     for (Series& s : series) {
-      h5::append<Real>(s.value.get(), gather(*s.def, p, order, s.comps));
+      const std::vector<Real> values = gather(*s.def, p, order, s.comps);
+      h5::append<Real>(s.value.get(), values);
       h5::append<std::int64_t>(s.step.get(), std::span<const std::int64_t>(&s64, 1));
       h5::append<Real>(s.time.get(), std::span<const Real>(&time, 1));
+      addToChecksum(checksum, s, s64, time, values);
     }
+    const std::uint64_t value = checksum.value();
+    h5::append<std::uint64_t>(checksums.get(), std::span<const std::uint64_t>(&value, 1));
     file.flush();
     times.push_back(time);
     writeXdmf();

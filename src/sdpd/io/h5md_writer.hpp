@@ -11,6 +11,8 @@
 //       density, pressure   step, time, value [frames][N]
 //       mass [N], id [N], species [N]   time-independent (the case-file name of species is "type")
 //     parameters/sdpd/resolved_toml     the resolved case
+//     parameters/sdpd/frame_fnv1a64     [frames] the FNV-1a 64 checksum of each frame: for each series
+//                                       in case-file order its element name, step, time and values
 //   NAME.xmf                one Polyvertex grid per frame, reading hyperslabs of NAME.h5
 //
 // Particles are written sorted by global id (row k is the particle with the k-th smallest id), not in
@@ -35,8 +37,9 @@ class H5mdWriter {
   // among them) and writes the time-independent fields from p.
   static H5mdWriter create(const std::string& dir, const std::string& name, const std::vector<std::string>& fields,
                            const Box& box, const ParticleStore& p, const std::string& caseToml);
-  // Continues DIR/NAME.h5 for a run restarted at `step`: the frames after `step` are dropped. Throws
-  // ConfigError if the file holds other fields, particles or dimension, IoError if it cannot be read.
+  // Continues DIR/NAME.h5 for a run restarted at `step`: the frames up to `step` are verified against
+  // their checksums, those after it dropped. Throws ConfigError if the file holds other fields,
+  // particles or dimension, IoError if it cannot be read or a frame does not match its checksum.
   static H5mdWriter resume(const std::string& dir, const std::string& name, const std::vector<std::string>& fields,
                            const Box& box, const ParticleStore& p, long step);
   H5mdWriter(H5mdWriter&&) noexcept;

@@ -11,13 +11,29 @@
 namespace sdpd::h5 {
 namespace {
 
-// HDF5 prints its error stack to stderr by default; sdpd reports errors itself.
-void silenceHdf5() {
+// Before the first HDF5 call of a file. HDF5 prints its error stack to stderr by default; sdpd
+// reports errors itself. HDF5's exit clean-up (H5close at exit) is not registered: when H5Fclose
+// fails (a full disk), HDF5 1.10 frees the file but keeps its id, and that clean-up closes the id
+// again, a use after free (a segfault at exit). sdpd closes every file itself; what HDF5 still holds
+// at exit is memory, which the exit releases.
+void initHdf5() {
   static const bool done = [] {
+    H5dont_atexit();
     H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
     return true;
   }();
   (void)done;
+}
+
+// An HDF5 message as one line. A failed system call is "file write failed: time = ..., errno = 28,
+// error message = 'No space left on device', buf = ..., bytes actually written = 18446744073709551615,
+// ...": of that, the operation and the system's message.
+std::string shortened(const std::string& desc) {
+  const std::string marker = "error message = '";
+  const std::size_t at = desc.find(marker), colon = desc.find(':');
+  if (at == std::string::npos || colon > at) return desc;
+  const std::size_t begin = at + marker.size();
+  return desc.substr(0, colon) + ": " + desc.substr(begin, desc.find('\'', begin) - begin);
 }
 
 // The innermost message of the current HDF5 error stack (the place where the error was detected).
@@ -30,7 +46,7 @@ std::string errorMessage() {
         return 0;
       },
       &msg);
-  return msg;
+  return shortened(msg);
 }
 
 std::string fileName(hid_t loc) {
@@ -91,7 +107,7 @@ void Handle::reset() {
 }
 
 File File::create(const std::string& path, bool checksummedMetadata, hsize_t userBlock) {
-  silenceHdf5();
+  initHdf5();
   Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
   if (checksummedMetadata) H5Pset_libver_bounds(fapl.get(), H5F_LIBVER_V110, H5F_LIBVER_V110);
   Handle fcpl(H5Pcreate(H5P_FILE_CREATE), H5Pclose);
@@ -107,7 +123,7 @@ File File::create(const std::string& path, bool checksummedMetadata, hsize_t use
 }
 
 File File::open(const std::string& path, bool writable) {
-  silenceHdf5();
+  initHdf5();
   File f;
   f.path_ = path;
   f.h_ = Handle(H5Fopen(path.c_str(), writable ? H5F_ACC_RDWR : H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
@@ -293,6 +309,21 @@ Handle createSeries(hid_t loc, const std::string& name, const std::vector<hsize_
           H5Dclose};
 }
 
+namespace {
+
+// The file and memory dataspaces of item k of a series (dims: its shape, item k included).
+std::pair<Handle, Handle> itemSpaces(hid_t dataset, const std::vector<hsize_t>& dims, hsize_t k) {
+  Handle fileSpace(check(H5Dget_space(dataset), dataset, "cannot read a dataspace"), H5Sclose);
+  std::vector<hsize_t> start(dims.size(), 0), cnt = dims;
+  start[0] = k;
+  cnt[0] = 1;
+  check(H5Sselect_hyperslab(fileSpace.get(), H5S_SELECT_SET, start.data(), nullptr, cnt.data(), nullptr), dataset,
+        "cannot select a frame");
+  return {std::move(fileSpace), dataspace(cnt)};
+}
+
+}  // namespace
+
 template <class T>
 void append(hid_t dataset, std::span<const T> item) {
   std::vector<hsize_t> dims = shape(dataset);
@@ -300,15 +331,21 @@ void append(hid_t dataset, std::span<const T> item) {
   if (count(itemDims) != item.size()) throw std::logic_error("h5::append: item size does not match the dataset");
   const hsize_t n = dims[0];
   resize(dataset, n + 1);
-  Handle fileSpace(check(H5Dget_space(dataset), dataset, "cannot read a dataspace"), H5Sclose);
-  std::vector<hsize_t> start(dims.size(), 0), cnt = dims;
-  start[0] = n;
-  cnt[0] = 1;
-  check(H5Sselect_hyperslab(fileSpace.get(), H5S_SELECT_SET, start.data(), nullptr, cnt.data(), nullptr), dataset,
-        "cannot select a frame");
-  Handle memSpace = dataspace(cnt);
+  dims[0] = n + 1;
+  const auto [fileSpace, memSpace] = itemSpaces(dataset, dims, n);
   check(H5Dwrite(dataset, memType<T>(), memSpace.get(), fileSpace.get(), H5P_DEFAULT, item.data()), dataset,
         "cannot write a frame");
+}
+
+template <class T>
+std::vector<T> readItem(hid_t dataset, hsize_t k) {
+  const std::vector<hsize_t> dims = shape(dataset);
+  if (dims.empty() || k >= dims[0]) throw std::logic_error("h5::readItem: no such item");
+  std::vector<T> out(count(dims) / dims[0]);
+  const auto [fileSpace, memSpace] = itemSpaces(dataset, dims, k);
+  check(H5Dread(dataset, memType<T>(), memSpace.get(), fileSpace.get(), H5P_DEFAULT, out.data()), dataset,
+        "cannot read a frame");
+  return out;
 }
 
 void resize(hid_t dataset, hsize_t n) {
@@ -373,7 +410,8 @@ std::vector<RawDataset> readAllDatasets(hid_t loc) {
   template void writeAttribute<T>(hid_t, const std::string&, std::span<const T>);                                   \
   template T readAttribute<T>(hid_t, const std::string&);                                                           \
   template Handle createSeries<T>(hid_t, const std::string&, const std::vector<hsize_t>&, const std::vector<hsize_t>&); \
-  template void append<T>(hid_t, std::span<const T>);
+  template void append<T>(hid_t, std::span<const T>);                                                               \
+  template std::vector<T> readItem<T>(hid_t, hsize_t);
 SDPD_H5_INSTANTIATE(double)
 SDPD_H5_INSTANTIATE(std::int32_t)
 SDPD_H5_INSTANTIATE(std::int64_t)

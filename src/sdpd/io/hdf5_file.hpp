@@ -112,6 +112,9 @@ Handle createSeries(hid_t loc, const std::string& name, const std::vector<hsize_
 // Appends one item (product of the item dimensions values).
 template <class T>
 void append(hid_t dataset, std::span<const T> item);
+// Item k (along the first dimension) of a series.
+template <class T>
+std::vector<T> readItem(hid_t dataset, hsize_t k);
 // Shrinks (or grows) the first dimension to n items.
 void resize(hid_t dataset, hsize_t n);
 
