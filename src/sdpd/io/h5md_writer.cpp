@@ -48,7 +48,7 @@ const FieldDef& fieldDef(const std::string& name) {
 }
 
 const std::string kGroup = "particles/all";
-// One FNV-1a checksum per frame (frameChecksum), verified when a restart continues the file.
+// One FNV-1a checksum per frame (addToChecksum), verified when a restart continues the file.
 const std::string kFrameChecksums = "parameters/sdpd/frame_fnv1a64";
 
 // The local particles in order of increasing global id.
