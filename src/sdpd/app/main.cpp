@@ -6,6 +6,7 @@
 #include <atomic>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 
 #include "sdpd/app/simulation.hpp"
 #include "sdpd/config/case_reader.hpp"
@@ -48,6 +49,16 @@ void installStopHandlers() {
 }
 
 const char* signalName(int sig) { return sig == SIGINT ? "SIGINT" : sig == SIGTERM ? "SIGTERM" : "a signal"; }
+
+// Ends a rank stopped by a signal. When mpirun gets the SIGTERM, it forwards it to the ranks and
+// kills them 1 s later (Open MPI's odls_base_sigkill_timeout) without serving MPI_Finalize in the
+// meantime, so that a rank waiting in MPI_Finalize dies by SIGKILL. The ranks end without it, together,
+// once all are done (the checkpoint is written), with the exit code of the signal.
+[[noreturn]] void leaveWithoutFinalize(const sdpd::Communicator& world, int code) {
+  world.barrier();
+  std::fflush(nullptr);
+  std::_Exit(code);
+}
 
 // The message of a command-line error. CLI11 says "A subcommand is required" also when the command
 // word is misspelt (it is then left over as an extra argument): name the word and the commands.
@@ -127,6 +138,7 @@ int main(int argc, char** argv) {
       if (world.isRoot())
         fmt::print(stderr, "sdpd: stopped by {} at step {}; checkpoint {}\ncontinue with: sdpd run {} --out {} --restart {}\n",
                    signalName(r.signal), r.step, r.checkpoint, casePath, outDir, r.checkpoint);
+      if (world.size() > 1) leaveWithoutFinalize(world, 128 + r.signal);
       return 128 + r.signal;
     }
   } catch (const sdpd::ConfigError& e) {
