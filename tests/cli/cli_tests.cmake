@@ -77,6 +77,9 @@ sdpd_cli_expect(cli.set_bad_value 2 "error: --set kernel.cutoff=0.01: kernel.cut
 sdpd_cli_expect(cli.set_integer_out_of_range 2
   "^error: --set time.steps=99999999999999999999: time.steps = 99999999999999999999: out of range: must be an integer in \\[0, 1125899906842624\\]\n$"
   check ${SDPD_EXAMPLE} --set time.steps=99999999999999999999)
+sdpd_cli_expect(cli.case_integer_out_of_range 2
+  "^error: tests/data/broken/integer_overflow.toml:6: time.steps = 99999999999999999999999: out of range: must be an integer in \\[0, 1125899906842624\\]\n$"
+  check tests/data/broken/integer_overflow.toml)
 sdpd_cli_expect(cli.set_malformed 2 "error: --set time.steps: expected key.path=value"
   check ${SDPD_EXAMPLE} --set time.steps)
 
