@@ -43,7 +43,11 @@ void writeFileAtomically(const std::string& path, const std::string& text, bool 
   if (!f) throw IoError(fmt::format("{}: cannot write: {}", tmp, std::strerror(errno)));
   const bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
   const bool closed = std::fclose(f) == 0;
-  if (!ok || !closed) throw IoError(fmt::format("{}: write failed: {}", tmp, std::strerror(errno)));
+  if (!ok || !closed) {
+    const int err = errno;
+    std::remove(tmp.c_str());  // a partial file would only take space on a full disk
+    throw IoError(fmt::format("{}: write failed: {}", tmp, std::strerror(err)));
+  }
   replaceFile(tmp, path, sync);
 }
 
