@@ -11,7 +11,8 @@ Usage: io_faults_test.py SDPD WORKDIR
    trajectory.h5.damaged and starts a new trajectory.
 3. A restart into a folder whose thermo.csv is not sdpd's is refused before anything is written:
    resolved.toml there is unchanged.
-4. `--out ''` is a bad option value: exit code 2 and a message naming --out.
+4. `--out ''` is a bad option value: exit code 2 and a message naming --out; a directory that cannot
+   be created (a file named snapshots in its place) is named, with its role and the reason.
 """
 import os
 import shutil
@@ -126,10 +127,17 @@ def foreign_thermo():
         check(f.read() == "# not written by this run\n", "resolved.toml is unchanged by the refused restart")
 
 
-def empty_out():
+def directories():
     r = sdpd("")
     check(r.returncode == 2 and r.stderr == "error: --out '': an empty path; give the output directory (default: out)\n",
           f"--out '' is a bad option value: exit code {r.returncode}\n{r.stderr}")
+    out = os.path.join(WORK, "snapshots_is_a_file")
+    os.makedirs(out)
+    snapshots = os.path.join(out, "snapshots")
+    open(snapshots, "w").close()
+    r = sdpd(out, "--set", "output.snapshot_every=5")
+    check(r.returncode == 1 and r.stderr == f"error: {snapshots}: cannot create the snapshot directory: Not a directory\n",
+          f"a file in the place of snapshots/ is named: exit code {r.returncode}\n{r.stderr}")
 
 
 shutil.rmtree(WORK, ignore_errors=True)
@@ -139,7 +147,7 @@ with open(CASE_PATH, "w") as f:
 full_disk()
 damaged_trajectory()
 foreign_thermo()
-empty_out()
+directories()
 if failures:
     sys.exit(f"{len(failures)} checks failed")
 print("all checks passed")

@@ -316,13 +316,6 @@ std::string thermoHeader() {
   return "step,time,kT,kinetic_energy,px,py,pz,density_mean,density_min,density_max,max_speed,pressure,"
          "sigma_xy,sigma_xz,sigma_yz,sigma_yx,sigma_zx,sigma_zy,N1,N2\n";
 }
-// RunOptions::outDir is the --out option; std::filesystem's own message would name neither.
-void createOutputDirectory(const std::string& dir) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw IoError(fmt::format("--out '{}': cannot create the output directory: {}", dir, ec.message()));
-}
-
 std::string thermoRow(const ThermoSample& s) {
   const Tensor3& t = s.stress;  // sigma_ab = t[3 a + b]
   return fmt::format("{},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},"
@@ -337,12 +330,14 @@ std::string thermoRow(const ThermoSample& s) {
 H5mdWriter Simulation::openTrajectory(const std::string& outDir, const ParticleStore& p) const {
   namespace fs = std::filesystem;
   const std::string h5 = (fs::path(outDir) / "trajectory.h5").string();
-  if (restored_ && fs::exists(h5)) {
+  std::error_code ec;
+  if (restored_ && fs::exists(h5, ec)) {
     try {
       return H5mdWriter::resume(outDir, "trajectory", config_.trajectoryFields, state_.box, p, step_);
     } catch (const IoError& e) {
-      // Killed while a frame was being flushed: keep the file for inspection and start a new one.
-      fs::rename(h5, h5 + ".damaged");
+      // Killed while a frame was being flushed, or damaged: keep the file for inspection and start a new one.
+      fs::rename(h5, h5 + ".damaged", ec);
+      if (ec) throw IoError(fmt::format("{}; it cannot be moved to {}.damaged: {}", e.what(), h5, ec.message()));
       fmt::print(stderr, "warning: {}; moved to {}.damaged, a new trajectory starts at step {}\n", e.what(), h5, step_);
     }
   }
@@ -371,7 +366,7 @@ RunResult Simulation::run(const RunOptions& opts) {
   const std::string thermoPath = (out / "thermo.csv").string();
   std::optional<CsvLog> thermoLog;
   if (root) {
-    createOutputDirectory(opts.outDir);
+    createDirectories(opts.outDir, fmt::format("--out '{}'", opts.outDir), "the output directory");
     thermoLog.emplace(restored_ ? CsvLog::resume(thermoPath, thermoHeader(), step_) : CsvLog::create(thermoPath, thermoHeader()));
     writeFileAtomically((out / "resolved.toml").string(), resolvedCaseToml(config_));
   }

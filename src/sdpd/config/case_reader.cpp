@@ -832,12 +832,14 @@ CaseConfig parseCase(std::string_view text, const std::string& sourceName, const
   checkLineLengths(text, sourceName);
   std::string source(text);
   toml::table doc;
-  for (bool parsed = false; !parsed;) {
+  // Each literal quoted costs a parse of the file: a few are enough to report the first error.
+  constexpr int kMaxQuoted = 16;
+  for (int quoted = 0;; ++quoted) {
     try {
       doc = toml::parse(source, std::string_view(sourceName));
-      parsed = true;
+      break;
     } catch (const toml::parse_error& e) {
-      if (!quoteOverflowingInteger(source, e))
+      if (quoted == kMaxQuoted || !quoteOverflowingInteger(source, e))
         throw ConfigError(fmt::format("{}:{}: TOML syntax error: {}", sourceName, e.source().begin.line, e.description()));
     }
   }

@@ -51,4 +51,10 @@ void writeFileAtomically(const std::string& path, const std::string& text, bool 
   replaceFile(tmp, path, sync);
 }
 
+void createDirectories(const std::string& dir, const std::string& name, const std::string& what) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw IoError(fmt::format("{}: cannot create {}: {}", name, what, ec.message()));
+}
+
 }  // namespace sdpd

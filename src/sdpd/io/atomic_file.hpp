@@ -16,4 +16,8 @@ void replaceFile(const std::string& tmp, const std::string& path, bool sync);
 
 void writeFileAtomically(const std::string& path, const std::string& text, bool sync = false);
 
+// Creates the directory `dir` and its parents. An error is an IoError "NAME: cannot create WHAT:
+// REASON" (std::filesystem's own message names neither the option nor the role of the directory).
+void createDirectories(const std::string& dir, const std::string& name, const std::string& what);
+
 }  // namespace sdpd

@@ -121,7 +121,7 @@ struct H5mdWriter::Impl {
   }
 
   void create(const Box& box, const ParticleStore& p, const std::string& caseToml) {
-    std::filesystem::create_directories(dir);
+    createDirectories(dir, dir, "the trajectory's directory");
     file = h5::File::create(h5Path, false);  // the HDF5 1.8 format: readable by every H5MD and XDMF reader
     const hid_t root = file.get();
     {

@@ -47,7 +47,8 @@ std::string vtpText(const ParticleStore& p) {
 }
 
 VtkSeriesWriter::VtkSeriesWriter(std::string dir, std::string name) : dir_(std::move(dir)), name_(std::move(name)) {
-  std::filesystem::create_directories(std::filesystem::path(dir_) / "snapshots");
+  const std::string snapshots = (std::filesystem::path(dir_) / "snapshots").string();
+  createDirectories(snapshots, snapshots, "the snapshot directory");
 }
 
 void VtkSeriesWriter::write(const ParticleStore& p, long step, double time) {
