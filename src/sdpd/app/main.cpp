@@ -6,6 +6,7 @@
 #include <atomic>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 
 #include "sdpd/app/simulation.hpp"
 #include "sdpd/config/case_reader.hpp"
@@ -49,6 +50,26 @@ void installStopHandlers() {
 
 const char* signalName(int sig) { return sig == SIGINT ? "SIGINT" : sig == SIGTERM ? "SIGTERM" : "a signal"; }
 
+// Ends a rank stopped by a signal. When mpirun gets the SIGTERM, it forwards it to the ranks and
+// kills them 1 s later (Open MPI's odls_base_sigkill_timeout) without serving MPI_Finalize in the
+// meantime, so that a rank waiting in MPI_Finalize dies by SIGKILL. The ranks end without it, together,
+// once all are done (the checkpoint is written), with the exit code of the signal.
+[[noreturn]] void leaveWithoutFinalize(const sdpd::Communicator& world, int code) {
+  world.barrier();
+  std::fflush(nullptr);
+  std::_Exit(code);
+}
+
+// The message of a command-line error. CLI11 says "A subcommand is required" also when the command
+// word is misspelt (it is then left over as an extra argument): name the word and the commands.
+std::string usageError(const CLI::App& app, const CLI::ParseError& e) {
+  if (!app.get_subcommands().empty()) return e.what();
+  const std::vector<std::string> rest = app.remaining();
+  if (!rest.empty() && !rest.front().starts_with('-'))
+    return fmt::format("unknown command '{}': expected run or check", rest.front());
+  return "expected a command: run or check";
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -77,9 +98,11 @@ int main(int argc, char** argv) {
 
   try {
     app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    if (!world.isRoot()) return e.get_exit_code();
-    return app.exit(e);
+  } catch (const CLI::Success& e) {  // --help, --version: printed, exit code 0
+    return world.isRoot() ? app.exit(e) : 0;
+  } catch (const CLI::ParseError& e) {  // CLI11's own exit codes (100+) are not sdpd's: a bad option is 2
+    if (world.isRoot()) fmt::print(stderr, "error: {}\nRun with --help for more information.\n", usageError(app, e));
+    return 2;
   }
   // Errors before the run are the same on every rank (all read the same files) and end each one
   // normally; an error during the run may come from one rank only, and ends all ranks (MPI_Abort).
@@ -94,6 +117,7 @@ int main(int argc, char** argv) {
     return code;
   };
   try {
+    if (run->parsed() && outDir.empty()) throw sdpd::ConfigError("--out '': an empty path; give the output directory (default: out)");
     const sdpd::CaseConfig cfg = sdpd::readCaseFile(casePath, sets);
     if (check->parsed()) {
       if (world.isRoot()) fmt::print("{}\n# derived\n{}", sdpd::resolvedCaseToml(cfg), sdpd::summarize(cfg).text());
@@ -114,6 +138,7 @@ int main(int argc, char** argv) {
       if (world.isRoot())
         fmt::print(stderr, "sdpd: stopped by {} at step {}; checkpoint {}\ncontinue with: sdpd run {} --out {} --restart {}\n",
                    signalName(r.signal), r.step, r.checkpoint, casePath, outDir, r.checkpoint);
+      if (world.size() > 1) leaveWithoutFinalize(world, 128 + r.signal);
       return 128 + r.signal;
     }
   } catch (const sdpd::ConfigError& e) {

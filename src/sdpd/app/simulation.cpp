@@ -344,12 +344,14 @@ std::string thermoRow(const ThermoSample& s) {
 H5mdWriter Simulation::openTrajectory(const std::string& outDir, const ParticleStore& p) const {
   namespace fs = std::filesystem;
   const std::string h5 = (fs::path(outDir) / "trajectory.h5").string();
-  if (restored_ && fs::exists(h5)) {
+  std::error_code ec;
+  if (restored_ && fs::exists(h5, ec)) {
     try {
       return H5mdWriter::resume(outDir, "trajectory", config_.trajectoryFields, state_.box, p, step_);
     } catch (const IoError& e) {
-      // Killed while a frame was being flushed: keep the file for inspection and start a new one.
-      fs::rename(h5, h5 + ".damaged");
+      // Killed while a frame was being flushed, or damaged: keep the file for inspection and start a new one.
+      fs::rename(h5, h5 + ".damaged", ec);
+      if (ec) throw IoError(fmt::format("{}; it cannot be moved to {}.damaged: {}", e.what(), h5, ec.message()));
       fmt::print(stderr, "warning: {}; moved to {}.damaged, a new trajectory starts at step {}\n", e.what(), h5, step_);
     }
   }
@@ -371,9 +373,15 @@ RunResult Simulation::run(const RunOptions& opts) {
     if (!quiet) fmt::print("the checkpoint is at step {} = time.steps: nothing to run\n", step_);
     return {step_, 0, {}};
   }
+  // A restart continues the outputs of the earlier run from the checkpoint's step: later rows and
+  // frames (written after the checkpoint) are dropped and written again. thermo.csv is opened first:
+  // a restart refused for a foreign thermo.csv has written nothing, resolved.toml included.
   const fs::path out(opts.outDir);
+  const std::string thermoPath = (out / "thermo.csv").string();
+  std::optional<CsvLog> thermoLog;
   if (root) {
-    fs::create_directories(opts.outDir);
+    createDirectories(opts.outDir, fmt::format("--out '{}'", opts.outDir), "the output directory");
+    thermoLog.emplace(restored_ ? CsvLog::resume(thermoPath, thermoHeader(), step_) : CsvLog::create(thermoPath, thermoHeader()));
     writeFileAtomically((out / "resolved.toml").string(), resolvedCaseToml(config_));
   }
   if (!quiet) fmt::print("{}", summary_.text());
@@ -383,11 +391,6 @@ RunResult Simulation::run(const RunOptions& opts) {
   }
   if (!quiet && restored_) fmt::print("continuing from step {} (t = {:.10g})\n", step_, time_);
 
-  // A restart continues the outputs of the earlier run from the checkpoint's step: later rows and
-  // frames (written after the checkpoint) are dropped and written again.
-  const std::string thermoPath = (out / "thermo.csv").string();
-  std::optional<CsvLog> thermoLog;
-  if (root) thermoLog.emplace(restored_ ? CsvLog::resume(thermoPath, thermoHeader(), step_) : CsvLog::create(thermoPath, thermoHeader()));
   auto logThermo = [&] {
     const ThermoSample th = thermo();
     if (root) thermoLog->append(thermoRow(th));

@@ -43,8 +43,18 @@ void writeFileAtomically(const std::string& path, const std::string& text, bool 
   if (!f) throw IoError(fmt::format("{}: cannot write: {}", tmp, std::strerror(errno)));
   const bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
   const bool closed = std::fclose(f) == 0;
-  if (!ok || !closed) throw IoError(fmt::format("{}: write failed: {}", tmp, std::strerror(errno)));
+  if (!ok || !closed) {
+    const int err = errno;
+    std::remove(tmp.c_str());  // a partial file would only take space on a full disk
+    throw IoError(fmt::format("{}: write failed: {}", tmp, std::strerror(err)));
+  }
   replaceFile(tmp, path, sync);
+}
+
+void createDirectories(const std::string& dir, const std::string& name, const std::string& what) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw IoError(fmt::format("{}: cannot create {}: {}", name, what, ec.message()));
 }
 
 }  // namespace sdpd
