@@ -67,6 +67,35 @@ sdpd_cli_expect(cli.dt_above_limit 0
   "dt +0.001\n.*warning: time.dt = 0.001 exceeds the acoustic limit 0.25 h/\\(c \\+ \\|v\\|max \\+ sqrt\\(kT/m\\)\\) = 0.0007576\nwarning: time.dt = 0.001 exceeds the viscous limit"
   check ${SDPD_EXAMPLE} --set time.dt=0.001)
 
+# Inputs whose derived numbers overflow a double: dt = "auto" would be 0 or the kinetic energy inf.
+sdpd_cli_expect(cli.overflow_body_force 2
+  "error: examples/poiseuille_2d/case.toml: g L\\^2/\\(8 nu\\) of body_force.acceleration = \\[1e\\+200, 0.0\\] gives the flow speed U = 1.25e\\+199, whose square U\\^2 or kinetic energy M U\\^2/2 \\(fluid mass M = 0.4, fluid.density = 1.0\\) overflows a double: allowed U < 1.34e\\+154"
+  check ${SDPD_EXAMPLE} --set body_force.acceleration=[1e200,0.0])
+sdpd_cli_expect(cli.overflow_initial_velocity 2 "error: .*initial.value = \\[1e\\+200, 0.0\\] gives the flow speed U = 1e\\+200"
+  check ${SDPD_EXAMPLE} --set initial.velocity=uniform --set initial.value=[1e200,0.0])
+sdpd_cli_expect(cli.overflow_viscosity 2
+  "error: .*time.dt = \"auto\" gives dt = 0, not a finite number > 0: the viscous limit 0.125 h\\^2/nu = 0 with nu = eta/rho = inf from fluid.shear_viscosity = 1e\\+300 and fluid.density = 1e-10"
+  check ${SDPD_EXAMPLE} --set fluid.shear_viscosity=1e300 --set fluid.density=1e-10)
+sdpd_cli_expect(cli.overflow_lees_edwards 2 "error: .*max\\|d gamma/dt\\| L_y/2 of lees_edwards.shear_rate = 1e\\+300, .* gives the flow speed U = 5e\\+299"
+  check examples/lees_edwards_2d/case.toml --set lees_edwards.shear_rate=1e300)
+sdpd_cli_expect(cli.profile_bins_above_particles 2
+  "error: --set output.profile.bins=1000000: output.profile.bins = 1000000: must be at most the number of fluid particles, 360"
+  check ${SDPD_EXAMPLE} --set output.profile.bins=1000000)
+
+# An ideal EOS (background pressure c^2 rho0 = 100 rho0 U^2) in a deterministic channel locks the lattice
+# rows: check warns; no example does.
+sdpd_cli_expect(cli.lattice_warning 0
+  "warning: the background pressure P\\(rho0\\) = 100 \\(fluid.eos.type = \"ideal\"\\) is 100 times the dynamic pressure rho0 U\\^2 = 1 and fluid.kT = 0"
+  check ${SDPD_EXAMPLE} "--set" "fluid.eos={type=\"ideal\",sound_speed=10.0}")
+file(GLOB SDPD_EXAMPLE_CASES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/*/case.toml)
+foreach(path IN LISTS SDPD_EXAMPLE_CASES)
+  get_filename_component(dir ${path} DIRECTORY)
+  get_filename_component(name ${dir} NAME)
+  add_test(NAME cli.example_without_warning.${name} COMMAND $<TARGET_FILE:sdpd> check ${path})
+  set_tests_properties(cli.example_without_warning.${name} PROPERTIES LABELS unit
+                       PASS_REGULAR_EXPRESSION "# derived" FAIL_REGULAR_EXPRESSION "warning")
+endforeach()
+
 sdpd_cli_expect(cli.missing_file 2 "error: no/such/case.toml: cannot open the case file" check no/such/case.toml)
 
 # --restart from a file that is not there, or not a checkpoint: exit code 1, before anything is written.
@@ -97,6 +126,17 @@ else()
   message(WARNING "no /usr/bin/python3 with h5py, numpy and matplotlib (apt-get install python3-h5py python3-matplotlib): "
                   "the H5MD and crash-safety tests are not built")
 endif()
+# Bad, overflowing and non-finite inputs: every file of tests/data/broken, and 1e308, -1e308, nan, inf and
+# huge integers for every numeric key of three cases, through check and a 5-step run: exit code 1 or 2
+# with an error line naming the key or the file, never a signal; exit 0 only with a finite thermo.csv.
+find_program(SDPD_PYTHON3 python3)
+if(SDPD_PYTHON3)
+  add_test(NAME cli.fuzz
+           COMMAND ${SDPD_PYTHON3} ${CMAKE_CURRENT_LIST_DIR}/fuzz_test.py $<TARGET_FILE:sdpd> ${CMAKE_CURRENT_BINARY_DIR}/fuzz
+                   ${PROJECT_SOURCE_DIR})
+  set_tests_properties(cli.fuzz PROPERTIES LABELS quick TIMEOUT 120)
+endif()
+
 # A DPD case: check prints the Groot-Warren estimates (SPEC.md 3: eta = 0.957, D = 0.531, Sc = 0.60 at
 # rho = 3, gamma = 4.5, kT = 1) and no SPH time-step limits.
 sdpd_cli_expect(cli.check_dpd 0

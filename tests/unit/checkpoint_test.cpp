@@ -189,6 +189,14 @@ std::string fileText(const fs::path& p) {
   return s.str();
 }
 
+// The first column of every line of a thermo.csv: "step", then the steps of its rows.
+std::vector<std::string> thermoSteps(const fs::path& p) {
+  std::vector<std::string> steps;
+  std::istringstream in(fileText(p));
+  for (std::string line; std::getline(in, line);) steps.push_back(line.substr(0, line.find(',')));
+  return steps;
+}
+
 std::string errorOf(const std::function<void()>& f) {
   try {
     f();
@@ -519,12 +527,63 @@ TEST(Restart, StepsIsTheTotalStepCount) {
   Simulation longer(parseCase(kNoisy3d, "steps.toml", {"time.steps=6"}));
   longer.restore(ck);
   EXPECT_EQ(longer.run(opts).step, 6);
-  // thermo.csv: rows 0..4 of the first run (the last step is always written), then 5, 6.
-  const std::string thermo = fileText(dir / "thermo.csv");
-  std::vector<std::string> steps;
-  std::istringstream in(thermo);
-  for (std::string line; std::getline(in, line);) steps.push_back(line.substr(0, line.find(',')));
-  EXPECT_EQ(steps, (std::vector<std::string>{"step", "0", "4", "6"}));
+  // thermo.csv: row 0 of the first run, then 6. The first run's last step 4 is off the thermo_every
+  // grid, and its row is dropped: an uninterrupted run to step 6 has none there.
+  EXPECT_EQ(thermoSteps(dir / "thermo.csv"), (std::vector<std::string>{"step", "0", "6"}));
+}
+
+// A first run that ends off the thermo_every grid, continued: thermo.csv as in an uninterrupted run.
+TEST(Restart, ContinuationFromAnOffGridStepMatchesAnUninterruptedRun) {
+  const std::vector<std::string> every = {"output.thermo_every=5", "time.steps=12"};
+  const fs::path straightDir = scratchDir("offgrid_straight"), resumedDir = scratchDir("offgrid_resumed");
+  RunOptions opts;
+  opts.quiet = true;
+  opts.outDir = straightDir.string();
+  Simulation(parseCase(kNoisy3d, "offgrid.toml", every)).run(opts);
+  opts.outDir = resumedDir.string();
+  Simulation(parseCase(kNoisy3d, "offgrid.toml", {"output.thermo_every=5", "time.steps=7"})).run(opts);
+  Simulation continued(parseCase(kNoisy3d, "offgrid.toml", every));
+  continued.restore((resumedDir / "checkpoint.h5").string());
+  continued.run(opts);
+  EXPECT_EQ(thermoSteps(resumedDir / "thermo.csv"), (std::vector<std::string>{"step", "0", "5", "10", "12"}));
+  EXPECT_EQ(fileText(resumedDir / "thermo.csv"), fileText(straightDir / "thermo.csv"));
+}
+
+// A thermo value that is no longer finite stops the run with a PhysicsError naming the column and
+// the step; thermo.csv ends at the last finite row and the checkpoint stays the last good one.
+TEST(NonFinite, ThermoRowStopsTheRunAndKeepsTheLastCheckpoint) {
+  const fs::path dir = scratchDir("nonfinite");
+  RunOptions opts;
+  opts.quiet = true;
+  opts.outDir = dir.string();
+  Simulation(parseCase(kNoisy3d, "nonfinite.toml", {"output.thermo_every=1", "time.steps=3"})).run(opts);
+  const std::string ck = (dir / "checkpoint.h5").string();
+  Simulation longer(parseCase(kNoisy3d, "nonfinite.toml", {"output.thermo_every=1", "time.steps=6"}));
+  longer.restore(ck);
+  longer.particles().v[0][0] = 1e200;  // finite, but its m v^2 is not
+  std::string msg;
+  try {
+    longer.run(opts);
+  } catch (const PhysicsError& e) {
+    msg = e.what();
+  }
+  EXPECT_EQ(msg.rfind("step 4: thermo.csv column kT = ", 0), 0u) << msg;  // nan: m v^2 - M v_cm^2 = inf - inf
+  EXPECT_NE(msg.find(" is not finite (the run is unstable or a value overflows"), std::string::npos) << msg;
+  EXPECT_EQ(thermoSteps(dir / "thermo.csv"), (std::vector<std::string>{"step", "0", "1", "2", "3"}));
+  EXPECT_EQ(Checkpoint::read(ck).header().step, 3);
+}
+
+// timing.txt times the profile writing (reduction and file) in a phase of its own, inside the total.
+TEST(Timing, ProfileWritingIsAPhaseOfItsOwn) {
+  const fs::path dir = scratchDir("timing_profile");
+  RunOptions opts;
+  opts.quiet = true;
+  opts.outDir = dir.string();
+  Simulation(parseCase(kNoisyChannel2d, "timing.toml", {"time.steps=4", "output.profile.write_every=2"})).run(opts);
+  const std::string timing = fileText(dir / "timing.txt");
+  EXPECT_NE(timing.find("\nprofile "), std::string::npos) << timing;
+  Simulation(parseCase(kNoisy3d, "timing.toml", {"time.steps=2"})).run(opts);
+  EXPECT_EQ(fileText(dir / "timing.txt").find("\nprofile "), std::string::npos);  // no profile, no phase
 }
 
 TEST(CsvLog, ResumeKeepsTheCompleteRowsUpToTheStep) {

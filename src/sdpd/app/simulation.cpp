@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -312,17 +313,35 @@ ThermoSample Simulation::thermo() const {
 
 namespace {
 
-std::string thermoHeader() {
-  return "step,time,kT,kinetic_energy,px,py,pz,density_mean,density_min,density_max,max_speed,pressure,"
-         "sigma_xy,sigma_xz,sigma_yz,sigma_yx,sigma_zx,sigma_zy,N1,N2\n";
-}
-std::string thermoRow(const ThermoSample& s) {
+// The columns of thermo.csv after the step, with their values.
+std::vector<std::pair<const char*, Real>> thermoColumns(const ThermoSample& s) {
   const Tensor3& t = s.stress;  // sigma_ab = t[3 a + b]
-  return fmt::format("{},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},"
-                     "{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g}\n",
-                     s.step, s.time, s.kineticTemperature, s.kineticEnergy, s.momentum.x, s.momentum.y, s.momentum.z,
-                     s.meanDensity, s.minDensity, s.maxDensity, s.maxSpeed, s.pressure, t[1], t[2], t[5], t[3], t[6],
-                     t[7], s.n1, s.n2);
+  return {{"time", s.time},          {"kT", s.kineticTemperature}, {"kinetic_energy", s.kineticEnergy},
+          {"px", s.momentum.x},      {"py", s.momentum.y},         {"pz", s.momentum.z},
+          {"density_mean", s.meanDensity}, {"density_min", s.minDensity}, {"density_max", s.maxDensity},
+          {"max_speed", s.maxSpeed}, {"pressure", s.pressure},     {"sigma_xy", t[1]},
+          {"sigma_xz", t[2]},        {"sigma_yz", t[5]},           {"sigma_yx", t[3]},
+          {"sigma_zx", t[6]},        {"sigma_zy", t[7]},           {"N1", s.n1},
+          {"N2", s.n2}};
+}
+
+std::string thermoHeader() {
+  std::string header = "step";
+  for (const auto& column : thermoColumns(ThermoSample{})) header += fmt::format(",{}", column.first);
+  return header + "\n";
+}
+
+// A value that is not finite stops the run, as a non-finite position does (domain/box.cpp): the
+// row and the final checkpoint are not written, so the outputs end at the last finite state.
+std::string thermoRow(const ThermoSample& s) {
+  std::string row = fmt::format("{}", s.step);
+  for (const auto& [name, value] : thermoColumns(s)) {
+    if (!std::isfinite(value))
+      throw PhysicsError(fmt::format("step {}: thermo.csv column {} = {} is not finite ({}); the outputs end at the last "
+                                     "finite row and checkpoint", s.step, name, value, kNonFiniteHint));
+    row += fmt::format(",{:.10g}", value);
+  }
+  return row + "\n";
 }
 
 }  // namespace
@@ -373,10 +392,13 @@ RunResult Simulation::run(const RunOptions& opts) {
   // frames (written after the checkpoint) are dropped and written again.
   const std::string thermoPath = (out / "thermo.csv").string();
   std::optional<CsvLog> thermoLog;
-  if (root) thermoLog.emplace(restored_ ? CsvLog::resume(thermoPath, thermoHeader(), step_) : CsvLog::create(thermoPath, thermoHeader()));
+  // The row of the checkpoint's step is kept if it is on the thermo_every grid; off it, it is the row
+  // that the earlier run's last step always writes, which an uninterrupted run does not have.
+  const long keptRows = step_ % config_.thermoEvery == 0 ? step_ : step_ - 1;
+  if (root) thermoLog.emplace(restored_ ? CsvLog::resume(thermoPath, thermoHeader(), keptRows) : CsvLog::create(thermoPath, thermoHeader()));
   auto logThermo = [&] {
-    const ThermoSample th = thermo();
-    if (root) thermoLog->append(thermoRow(th));
+    const std::string row = thermoRow(thermo());  // on every rank: all stop together on a non-finite value
+    if (root) thermoLog->append(row);
   };
   if (!restored_) logThermo();
 
@@ -397,9 +419,11 @@ RunResult Simulation::run(const RunOptions& opts) {
     if (root) trajectory = openTrajectory(opts.outDir, p);
   }
   const ProfileConfig& pc = config_.profile;
-  auto writeProfile = [&] {
+  auto writeProfile = [&] {  // a phase of its own: with many bins it can take longer than the steps
+    if (!profile_) return;
+    auto t = timer_.time("profile");
     const std::optional<Profile> global = globalProfile();
-    if (global && root) writeFileAtomically((out / "profile.csv").string(), global->csv());
+    if (root) writeFileAtomically((out / "profile.csv").string(), global->csv());
   };
   const GreenKuboConfig& gk = config_.greenKubo;
   auto writeGreenKubo = [&] {
@@ -429,10 +453,10 @@ RunResult Simulation::run(const RunOptions& opts) {
       if (step_ % config_.thermoEvery == 0 || step_ == last) logThermo();
       if (config_.snapshotEvery > 0 && step_ % config_.snapshotEvery == 0) snapshot();
       if (profile_ && step_ >= pc.startStep && step_ % pc.every == 0) sampleProfile();
-      if (profile_ && pc.writeEvery > 0 && step_ % pc.writeEvery == 0) writeProfile();
       if (greenKubo_ && step_ >= gk.startStep) greenKubo_->sample(stress()->total());
       if (greenKubo_ && gk.writeEvery > 0 && step_ % gk.writeEvery == 0) writeGreenKubo();
     }
+    if (profile_ && pc.writeEvery > 0 && step_ % pc.writeEvery == 0) writeProfile();
     if (config_.trajectoryEvery > 0 && step_ % config_.trajectoryEvery == 0) {
       auto t = timer_.time("trajectory");
       const ParticleStore& p = rootParticles(gathered);

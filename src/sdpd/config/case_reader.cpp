@@ -40,6 +40,8 @@ std::string location(const toml::node& n, const std::string& file) {
   return src.begin.line > 0 ? fmt::format("{}:{}", file, src.begin.line) : file;
 }
 
+}  // namespace
+
 // The shortest form that reads back to x, with ".0" kept so that 2.0 does not look like the integer 2.
 std::string show(Real x) {
   const std::string s = fmt::format("{}", x);
@@ -73,6 +75,8 @@ std::string show(const Vec3& v, int dim) {
   for (int a = 0; a < dim; ++a) items.push_back(show(v[a]));
   return fmt::format("[{}]", fmt::join(items, ", "));
 }
+
+namespace {
 
 const char* typeName(const toml::node& n) {
   switch (n.type()) {
@@ -656,7 +660,7 @@ void checkLeesEdwards(const CaseConfig& c, const toml::table& doc) {
            "periodic");
   if (!c.dt) return;
   const Real ly = c.box[1], perStep = le.shear.maxRate() * ly * *c.dt;
-  if (perStep > c.cutoff) {
+  if (!(perStep <= c.cutoff)) {  // written so that a NaN offset is refused too
     const std::string key = le.shear.rate != 0 ? "lees_edwards.shear_rate" : "lees_edwards.strain_amplitude";
     const Real value = le.shear.rate != 0 ? le.shear.rate : le.shear.amplitude;
     failAt(key, show(value),
@@ -677,15 +681,17 @@ void checkConsistency(const CaseConfig& c, const toml::table& doc) {
   const std::string tooMany = fmt::format("sdpd holds at most {:.0e} particles; use a smaller box or a larger lattice.spacing",
                                           kMaxParticles);
   const Vec3 step = Lattice(c.dim, c.lattice, c.spacing, Vec3{}).step;  // the steps only
+  const std::string stepSource = c.isDpd() ? fmt::format(", from dpd.density = {}", show(c.dpd.numberDensity)) : "";
   for (int a = 0; a < c.dim; ++a) {
     const std::string key = fmt::format("system.box[{}]", a);
     const std::string value = show(c.box[a]);
     const Real n = c.box[a] / step[a];
-    if (n > kMaxParticles) failAt(key, value, fmt::format("{:.3g} lattice steps of {} along {}: {}", n, step[a], "xyz"[a], tooMany));
+    if (n > kMaxParticles)
+      failAt(key, value, fmt::format("{:.3g} lattice steps of {} along {}{}: {}", n, step[a], "xyz"[a], stepSource, tooMany));
     if (std::round(n) < 1) failAt(key, value, fmt::format("must be at least one lattice step ({} along {})", step[a], "xyz"[a]));
     if (std::abs(n - std::round(n)) > 1e-6 * n)
       failAt(key, value, fmt::format("must be a whole number of lattice steps ({} along {}{}); nearest valid lengths are {} and {}",
-                                     step[a], "xyz"[a], c.isDpd() ? ", from dpd.density" : "", std::floor(n) * step[a],
+                                     step[a], "xyz"[a], stepSource, std::floor(n) * step[a],
                                      std::ceil(n) * step[a]));
     // L >= 2 r_c: a pair meets only one periodic image of its partner. The tolerance lets the default
     // cutoff 3 spacings (3 * 0.1 = 0.30000000000000004) fit a box of 6 spacings.
@@ -724,6 +730,12 @@ void checkConsistency(const CaseConfig& c, const toml::table& doc) {
            fmt::format("with lattice.spacing = {} the case needs {:.3g} particles (fluid and walls, about {:.3g} GB); "
                        "this machine has {:.3g} GB of memory and {}",
                        c.spacing, n, n * bytesPerParticle / 1e9, memory / 1e9, tooMany));
+  // Each bin keeps its sums and binned stress (some 360 bytes) in memory and in every checkpoint: more
+  // bins than fluid particles cost more than the particles and leave most bins empty.
+  const double fluid = countParticles(c).fluid;
+  if (c.profile.enabled && c.profile.bins > fluid)
+    failAt("output.profile.bins", fmt::format("{}", c.profile.bins),
+           fmt::format("must be at most the number of fluid particles, {:.0f}, so that a bin can hold particles", fluid));
 }
 
 CaseConfig readDocument(toml::table& doc, const std::string& file, const std::vector<std::string>& overrides) {

@@ -14,6 +14,11 @@ CaseConfig readCaseFile(const std::string& path, const std::vector<std::string>&
 CaseConfig parseCase(std::string_view text, const std::string& sourceName,
                      const std::vector<std::string>& overrides = {});
 
+// A value as messages show it: the shortest form that reads back, 2.0 rather than 2; an array of the
+// first `dim` components.
+std::string show(Real x);
+std::string show(const Vec3& v, int dim);
+
 // The resolved configuration (every key with its value, defaults filled in) as TOML.
 std::string resolvedCaseToml(const CaseConfig& c);
 

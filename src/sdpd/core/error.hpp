@@ -16,6 +16,9 @@ struct ConfigError : Error {
 struct PhysicsError : Error {
   using Error::Error;
 };
+// What a PhysicsError for a value that is no longer finite adds: the usual causes.
+inline constexpr const char* kNonFiniteHint =
+    "the run is unstable or a value overflows: reduce time.dt or check the viscosity, sound speed and velocities";
 // A file that cannot be read or written.
 struct IoError : Error {
   using Error::Error;

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include "sdpd/core/error.hpp"
@@ -40,6 +41,21 @@ void wrapSliding(const Box& box, std::size_t i, ParticleStore& p) {
   p.v[0][i] -= n * box.sliding.velocity;
 }
 
+// What a particle that left along the non-periodic axis a says, with what usually causes it.
+std::string escapeMessage(const Box& box, const ParticleStore& p, std::size_t i, int a) {
+  const char axis = "xyz"[a];
+  const bool wall = p.type[i] == ParticleType::Wall;
+  const std::string cause =
+      wall ? fmt::format("a wall particle moves with its wall, and a wall velocity along the non-periodic axis {} takes it "
+                         "out: walls can move only along periodic axes", axis)
+           : "usually the time step is too large (reduce time.dt), the wall too thin or the velocity too high for the "
+             "sound speed, so that the particle crossed a wall";
+  const std::string who = wall ? fmt::format("wall particle {} (walls[{}])", p.id[i], p.wall[i])
+                               : fmt::format("fluid particle {}", p.id[i]);
+  return fmt::format("{} left the box along non-periodic axis {} ({} = {}, box [{}, {}]): {}", who, axis, axis, p.r[a][i],
+                     box.lo[a], box.hi[a], cause);
+}
+
 }  // namespace
 
 void slideImage(const Box& box, std::size_t g, Real side, ParticleStore& p) {
@@ -70,10 +86,8 @@ void wrapParticles(const Box& box, ParticleStore& p) {
     }
     if (bad == n) continue;
     if (!std::isfinite(x[bad]) || !std::isfinite(v[bad]))
-      throw PhysicsError(fmt::format("particle {} has a non-finite position or velocity (the run is unstable: "
-                                     "reduce time.dt or check the viscosity and sound speed)", p.id[bad]));
-    throw PhysicsError(fmt::format("particle {} left the box along non-periodic axis {} (x = {}, box [{}, {}])",
-                                   p.id[bad], "xyz"[a], x[bad], box.lo[a], box.hi[a]));
+      throw PhysicsError(fmt::format("particle {} has a non-finite position or velocity ({})", p.id[bad], kNonFiniteHint));
+    throw PhysicsError(escapeMessage(box, p, bad, a));
   }
 }
 
