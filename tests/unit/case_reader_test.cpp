@@ -110,7 +110,7 @@ const BrokenCase kBroken[] = {
     {"negative_reorder_every.toml", 5, "neighbour.reorder_every = -5", "an integer in [0, "},
     {"dpd_auto_dt.toml", 6, "time.dt = 'auto'", "\"auto\" is for model.type = \"sdpd\"; DPD's default is 0.04"},
     {"dpd_beta_max.toml", 8, "walls[0].beta_max = 2.0", "only for model.type = \"sdpd\""},
-    {"dpd_box_not_whole_lattice.toml", 4, "system.box[0] = 10.0", "from dpd.density); nearest valid lengths are 9.70"},
+    {"dpd_box_not_whole_lattice.toml", 4, "system.box[0] = 10.0", "from dpd.density = 3.0); nearest valid lengths are 9.70"},
     {"dpd_eos.toml", 5, "fluid.eos = {...}", "only for model.type = \"sdpd\" (this case has model.type = \"dpd\""},
     {"dpd_negative_gamma.toml", 6, "dpd.gamma = -4.5", "must be >= 0"},
     {"dpd_pairs_table.toml", 6, "dpd.pairs = {...}", "an array of tables ([[dpd.pairs]] sections)"},

@@ -189,6 +189,14 @@ std::string fileText(const fs::path& p) {
   return s.str();
 }
 
+// Options of a run without terminal output into `dir`.
+RunOptions quietRun(const fs::path& dir) {
+  RunOptions opts;
+  opts.quiet = true;
+  opts.outDir = dir.string();
+  return opts;
+}
+
 // The first column of every line of a thermo.csv: "step", then the steps of its rows.
 std::vector<std::string> thermoSteps(const fs::path& p) {
   std::vector<std::string> steps;
@@ -536,15 +544,11 @@ TEST(Restart, StepsIsTheTotalStepCount) {
 TEST(Restart, ContinuationFromAnOffGridStepMatchesAnUninterruptedRun) {
   const std::vector<std::string> every = {"output.thermo_every=5", "time.steps=12"};
   const fs::path straightDir = scratchDir("offgrid_straight"), resumedDir = scratchDir("offgrid_resumed");
-  RunOptions opts;
-  opts.quiet = true;
-  opts.outDir = straightDir.string();
-  Simulation(parseCase(kNoisy3d, "offgrid.toml", every)).run(opts);
-  opts.outDir = resumedDir.string();
-  Simulation(parseCase(kNoisy3d, "offgrid.toml", {"output.thermo_every=5", "time.steps=7"})).run(opts);
+  Simulation(parseCase(kNoisy3d, "offgrid.toml", every)).run(quietRun(straightDir));
+  Simulation(parseCase(kNoisy3d, "offgrid.toml", {"output.thermo_every=5", "time.steps=7"})).run(quietRun(resumedDir));
   Simulation continued(parseCase(kNoisy3d, "offgrid.toml", every));
   continued.restore((resumedDir / "checkpoint.h5").string());
-  continued.run(opts);
+  continued.run(quietRun(resumedDir));
   EXPECT_EQ(thermoSteps(resumedDir / "thermo.csv"), (std::vector<std::string>{"step", "0", "5", "10", "12"}));
   EXPECT_EQ(fileText(resumedDir / "thermo.csv"), fileText(straightDir / "thermo.csv"));
 }
@@ -553,9 +557,7 @@ TEST(Restart, ContinuationFromAnOffGridStepMatchesAnUninterruptedRun) {
 // the step; thermo.csv ends at the last finite row and the checkpoint stays the last good one.
 TEST(NonFinite, ThermoRowStopsTheRunAndKeepsTheLastCheckpoint) {
   const fs::path dir = scratchDir("nonfinite");
-  RunOptions opts;
-  opts.quiet = true;
-  opts.outDir = dir.string();
+  const RunOptions opts = quietRun(dir);
   Simulation(parseCase(kNoisy3d, "nonfinite.toml", {"output.thermo_every=1", "time.steps=3"})).run(opts);
   const std::string ck = (dir / "checkpoint.h5").string();
   Simulation longer(parseCase(kNoisy3d, "nonfinite.toml", {"output.thermo_every=1", "time.steps=6"}));
@@ -576,9 +578,7 @@ TEST(NonFinite, ThermoRowStopsTheRunAndKeepsTheLastCheckpoint) {
 // timing.txt times the profile writing (reduction and file) in a phase of its own, inside the total.
 TEST(Timing, ProfileWritingIsAPhaseOfItsOwn) {
   const fs::path dir = scratchDir("timing_profile");
-  RunOptions opts;
-  opts.quiet = true;
-  opts.outDir = dir.string();
+  const RunOptions opts = quietRun(dir);
   Simulation(parseCase(kNoisyChannel2d, "timing.toml", {"time.steps=4", "output.profile.write_every=2"})).run(opts);
   const std::string timing = fileText(dir / "timing.txt");
   EXPECT_NE(timing.find("\nprofile "), std::string::npos) << timing;
