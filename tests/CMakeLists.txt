@@ -46,6 +46,15 @@ if(SDPD_ENABLE_MPI)
     add_test(NAME mpi.equivalence.np${ranks} COMMAND ${SDPD_MPIRUN} ${ranks} --oversubscribe $<TARGET_FILE:sdpd_mpi_tests>)
     set_tests_properties(mpi.equivalence.np${ranks} PROPERTIES LABELS mpi PROCESSORS ${ranks} ENVIRONMENT "${SDPD_MPI_ENV}")
   endforeach()
+  # thermo.csv of `sdpd run` on 2 and 4 ranks against 1, cell by cell, within the bound that
+  # docs/parallel.md states (round-off: the columns of exact value zero differ in their digits).
+  find_program(SDPD_MPI_PYTHON3 python3)
+  if(SDPD_MPI_PYTHON3)
+    add_test(NAME mpi.thermo_agreement
+             COMMAND ${SDPD_MPI_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/mpi/thermo_agreement.py ${MPIEXEC_EXECUTABLE}
+                     $<TARGET_FILE:sdpd> ${CMAKE_CURRENT_BINARY_DIR}/thermo_agreement ${PROJECT_SOURCE_DIR})
+    set_tests_properties(mpi.thermo_agreement PROPERTIES LABELS mpi PROCESSORS 4 TIMEOUT 300 ENVIRONMENT "${SDPD_MPI_ENV}")
+  endif()
   # The quick validation set decomposed over two ranks (label `mpi_validation`: ~10 min on 2 cores,
   # run by hand with `ctest --test-dir build-mpi -L mpi_validation`; CI runs `-L '^mpi$'`).
   add_test(NAME mpi.validation_quick.np2

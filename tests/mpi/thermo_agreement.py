@@ -6,11 +6,11 @@ usage: thermo_agreement.py MPIRUN SDPD WORKDIR SOURCE_DIR
 The decomposition changes the order of the pair sums and of the sums over particles, so the runs
 agree to round-off, not bit for bit. Each column's difference is measured against a scale:
   - kT, kinetic_energy, density_*, max_speed, pressure, time: the value itself (relative),
-  - px, py, pz: M max|v| of the row (the momentum is round-off around zero in most cases;
-    M max|v| >= |M v_cm|, with M from 2 kinetic_energy / max_speed^2 <= M... see momentum_scale),
+  - px, py, pz: 2 E / max|v| of the row (E the kinetic energy; M max|v| for equal speeds): the
+    momentum is round-off around zero in most cases,
   - sigma_*, N1, N2: the largest |sigma| component of the row, |pressure| included.
 It prints the number of cells whose printed digits differ and each column's largest scaled
-difference, and fails if one exceeds BOUND (docs/parallel.md states the measured values).
+difference, and fails if one exceeds BOUND (docs/parallel.md gives the measured values).
 """
 import csv
 import math
@@ -39,8 +39,6 @@ def run(name, args, ranks):
 
 
 def momentum_scale(row):
-    # sum m |v| <= sqrt(M sum m v^2) = sqrt(2 M E), and M = sum m >= 2 E / max|v|^2: the scale
-    # 2 E / max|v| (= M max|v| for equal speeds) bounds |p| from above up to that factor.
     e, vmax = float(row["kinetic_energy"]), float(row["max_speed"])
     return 2 * e / vmax if vmax > 0 else 0.0
 
