@@ -18,6 +18,7 @@
 
 #include "sdpd/app/setup.hpp"
 #include "sdpd/app/simulation.hpp"
+#include "sdpd/boundary/wall_pressure.hpp"
 #include "sdpd/config/case_reader.hpp"
 #include "sdpd/config/registry.hpp"
 #include "sdpd/interactions/sdpd_passes.hpp"
@@ -187,10 +188,15 @@ ParticleStore recomputeForces(const Simulation& sim, const std::vector<std::uint
   const Eos eos = registry::makeEos(c.eos, c.density);
   for (std::size_t i = 0; i < p.nLocal(); ++i) p.pressure[i] = pressure(eos, p.density(i));
   p.refreshGhosts();
+  const std::vector<WallPlane> walls = buildInitialState(c).walls;
+  if (!walls.empty()) {
+    extrapolateWallPressure(kernel, walls, c.bodyForce, c.cutoff, cells, p);
+    p.refreshGhosts();
+  }
   const ViscousCoefficients ab = ViscousCoefficients::of(c.dim, c.shearViscosity, c.bulkViscosity);
   const SdpdPairParams params{c.dim, ab.a, ab.b, c.kT, sim.dt(), c.noiseVariates == "gaussian"};
   const PairNoise noise(c.seed, static_cast<std::uint64_t>(sim.stepIndex()));
-  computeSdpdForces(kernel, params, noise, buildInitialState(c).walls, cells, p);
+  computeSdpdForces(kernel, params, noise, walls, cells, p);
   return p;
 }
 

@@ -245,14 +245,15 @@ void Simulation::computeForces() {
     const std::size_t n = p.nLocal();
 #pragma omp parallel for schedule(static) if (n >= kMinParallelParticles)
     for (std::size_t i = 0; i < n; ++i) p.pressure[i] = pressure(eos_, p.density(i));
-    if (!state_.walls.empty()) {
-      ghosts_.refresh(comm_, wallPressureFields(), p);  // the fluid ghosts' d and P, which the walls read
-      extrapolateWallPressure(kernel_, state_.walls, config_.bodyForce, config_.cutoff, cells_, p);
-    }
-    ghosts_.refresh(comm_, sdpdForceFields(), p);
+  }
+  if (!state_.walls.empty()) {
+    auto t = timer_.time("wall_pressure");
+    ghosts_.refresh(comm_, wallPressureFields(), p);  // the fluid ghosts' d and P, which the walls read
+    extrapolateWallPressure(kernel_, state_.walls, config_.bodyForce, config_.cutoff, cells_, p);
   }
   {
     auto t = timer_.time("forces");
+    ghosts_.refresh(comm_, sdpdForceFields(), p);
     const PairNoise noise(config_.seed, static_cast<std::uint64_t>(step_));
     virial_ = computeSdpdForces(kernel_, pairParams_, noise, state_.walls, cells_, p, virial);
     applyBodyForce(p, config_.bodyForce);
@@ -538,7 +539,8 @@ std::string Simulation::timingTable() const {
   // Load imbalance: max/mean over ranks of the pair work (density and force passes) and of the particles.
   double work = 0;
   for (std::size_t k = 0; k < mean.size(); ++k)
-    if (timer_.names()[k] == "density" || timer_.names()[k] == "forces") work += timer_.seconds()[k];
+    if (timer_.names()[k] == "density" || timer_.names()[k] == "wall_pressure" || timer_.names()[k] == "forces")
+      work += timer_.seconds()[k];
   const double n = static_cast<double>(state_.particles.nLocal());
   const double meanWork = comm_.sum(work) / ranks, maxWork = comm_.max(work);
   const double meanN = comm_.sum(n) / ranks, maxN = comm_.max(n);

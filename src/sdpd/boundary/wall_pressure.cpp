@@ -28,13 +28,14 @@ struct WallSums {
 };
 
 // Every fluid-wall pair adds to the sums of its wall particle when that one is local (a ghost wall
-// gets its sums on its owner, from the mirror pair). Fluid particles farther than r_c from every wall
-// plane have no wall neighbour and skip their pairs.
+// gets its sums on its owner, from the mirror pair). Only particles within r_c of a wall plane can be
+// in such a pair (a wall particle lies beyond its plane, a fluid particle before it, or past it if it
+// entered the wall): the others are skipped before their pairs are gathered.
 template <class K>
 struct WallSumsVisitor {
   struct Accumulator {
     std::uint32_t i;
-    bool wall, near;
+    bool wall;
     WallSums sums;
   };
   K kernel;
@@ -43,16 +44,14 @@ struct WallSumsVisitor {
   Real cutoff;
   WallSums* sums;  // per local particle
 
-  bool nearAWall(std::uint32_t i) const {
-    return std::any_of(walls.begin(), walls.end(),
-                       [&](const WallPlane& w) { return std::abs(p.r[w.axis][i] - w.position) < cutoff; });
+  // How far particle i lies on the fluid side of plane w (negative beyond it).
+  Real inside(const WallPlane& w, std::uint32_t i) const { return (p.r[w.axis][i] - w.position) * w.normalSign; }
+  bool skip(std::uint32_t i) const {
+    if (p.type[i] == ParticleType::Wall) return -inside(walls[static_cast<std::size_t>(p.wall[i])], i) >= cutoff;
+    return std::all_of(walls.begin(), walls.end(), [&](const WallPlane& w) { return inside(w, i) >= cutoff; });
   }
-  Accumulator begin(std::uint32_t i) const {
-    const bool wall = p.type[i] == ParticleType::Wall;
-    return {i, wall, wall || nearAWall(i), {}};
-  }
+  Accumulator begin(std::uint32_t i) const { return {i, p.type[i] == ParticleType::Wall, {}}; }
   void pairs(Accumulator& acc, const PairBatch& b) const {
-    if (!acc.near) return;
     const std::uint32_t i = acc.i;
     for (std::size_t k = 0; k < b.n; ++k) {
       const std::uint32_t j = b.j[k];

@@ -101,6 +101,13 @@ concept PairVisitor = requires(const V& v, typename V::Accumulator& acc, std::ui
   { v.end(i, acc) } -> std::convertible_to<Real>;
 };
 
+// A visitor may also say which local particles have no pairs it needs: skip(i) true leaves out the
+// gathering of i's pairs (and its begin/end), which costs as much as a light pass over them.
+template <class V>
+concept SkipsParticles = requires(const V& v, std::uint32_t i) {
+  { v.skip(i) } -> std::convertible_to<bool>;
+};
+
 class CellList {
  public:
   static constexpr int kMaxSubdivisions = 4;
@@ -194,6 +201,8 @@ Real CellList::scanSlab(int slab, const V& visitor, PairBatch& batch) const {
           }
           for (std::size_t a = localStart_[c]; a < localStart_[c + 1]; ++a) {
             const std::uint32_t i = sorted_[a];
+            if constexpr (SkipsParticles<V>)
+              if (visitor.skip(i)) continue;
             const Real xa = xs_[a], ya = ys_[a], za = zs_[a];
             // Squared distances from a to the rows cy + d and layers cz + d (d = -m..m).
             std::array<Real, 2 * kMaxSubdivisions + 1> gy2{}, gz2{};
