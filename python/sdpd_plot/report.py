@@ -141,7 +141,7 @@ def write_report(data_dir, out, which, git, runtime, junit, command):
         f"* result: {result}",
         "",
         "Regenerate this page whenever a model changes: `scripts/validate.sh` (full set) or "
-        "`scripts/validate.sh --quick`. Every case compares sdpd with an analytic reference (SPEC.md §9); the "
+        "`scripts/validate.sh --quick`. Every case compares sdpd with an analytic or published reference (named in each caption); the "
         "cases run in reduced (dimensionless) units, stated in each caption. A check passes when its error is "
         "below its tolerance. The error is |measured − reference|, or the measured value itself where it is an "
         "error measure (reference 0), or |measured/reference − 1| for the Taylor–Green rate; ± is one standard "
