@@ -29,6 +29,7 @@ inline const std::vector<InteractionCase>& interactionCases() {
        {"system.box=[6.563429036687327,6.563429036687327,6.563429036687327]", "interactions.0.cutoff=2.5",
         "interactions.0.shift=force"},
        {"system.box=[17.502477431166206,17.502477431166206,17.502477431166206]"}},
+      {"bonds_and_langevin", "polymers/kremer_grest_3d.toml", {}, {"system.box=[20.0,20.0,20.0]", "polymers.0.chains=256"}},
   };
   return cases;
 }

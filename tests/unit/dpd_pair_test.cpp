@@ -17,7 +17,7 @@
 namespace sdpd {
 namespace {
 
-const ParticleTypes kTypes = registry::particleTypes();
+const ParticleTypes kTypes = registry::particleTypes(CaseConfig{});
 const TypeId kFluid = kTypes.id("fluid"), kWall = kTypes.id("wall");
 
 DpdParams params(Real kT, bool gaussian, Real dt = 0.04, Real rc = 1.3) {

@@ -209,7 +209,7 @@ TEST(LennardJonesCase, DefaultsErrorsAndRoundTrip) {
   const CaseConfig c = parseCase(minimal, "lj.toml");
   ASSERT_EQ(c.interactions.size(), 1u);
   const LennardJonesParams& lj = ljOf(c);
-  const int fluid = registry::particleTypes().id("fluid");
+  const int fluid = registry::particleTypes(c).id("fluid");
   EXPECT_EQ(lj.pairs, (std::vector<std::array<int, 2>>{{fluid, fluid}}));
   EXPECT_EQ(lj.epsilon, 1.0);
   EXPECT_EQ(lj.sigma, 1.0);

@@ -144,6 +144,7 @@ CaseSummary summarize(const CaseConfig& c) {
   const ParticleCount pc = countParticles(c);
   s.fluidParticles = pc.fluid;
   s.wallParticles = pc.wall;
+  s.beads = pc.beads;
   s.neighbours = latticeNeighbours(c);
   const Lattice lat(c.dim, c.lattice, c.spacing, c.box);
   const Eos eos = registry::makeEos(c.eos, c.density);
@@ -209,7 +210,8 @@ CaseSummary summarize(const CaseConfig& c) {
 
 std::string CaseSummary::text() const {
   std::string t;
-  t += fmt::format("particles            {:.0f} fluid + {:.0f} wall\n", fluidParticles, wallParticles);
+  t += fmt::format("particles            {:.0f} fluid + {:.0f} wall{}\n", fluidParticles, wallParticles,
+                   beads > 0 ? fmt::format(" + {:.0f} bead", beads) : "");
   t += fmt::format("neighbours/particle  {:.0f} (lattice, inside the cutoff)\n", neighbours);
   t += fmt::format("particle mass        {:.6g}\n", mass);
   if (dpd) {

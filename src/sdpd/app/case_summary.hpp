@@ -11,7 +11,7 @@
 namespace sdpd {
 
 struct CaseSummary {
-  double fluidParticles = 0, wallParticles = 0;
+  double fluidParticles = 0, wallParticles = 0, beads = 0;
   double neighbours = 0;  // lattice neighbours inside the cutoff (self excluded)
   Real mass = 0;          // rho0 V, V the lattice cell volume
   Real soundSpeed = 0;    // c at rho0

@@ -7,6 +7,7 @@
 #include "sdpd/config/registry.hpp"
 #include "sdpd/core/pair_noise.hpp"
 #include "sdpd/particles/lattice.hpp"
+#include "sdpd/polymers/chain_builder.hpp"
 
 namespace sdpd {
 namespace {
@@ -54,37 +55,52 @@ Vec3 thermalVelocity(const CaseConfig& c, const PairNoise& gen, std::uint64_t id
   return v;
 }
 
+// A run of global ids [first, first + count) of particles of one mass that start with thermal velocities:
+// the fluid, the beads of one [[polymers]] entry.
+struct ThermalBlock {
+  std::uint64_t first = 0, count = 0;
+  Real mass = 0;
+};
+
 // The centre-of-mass velocity removed from the thermal velocities and the factor that rescales the
-// temperature to kT exactly. Every rank computes them over all nFluid fluid particles (ids 0 ..
-// nFluid - 1, mass m) in id order, as LAMMPS's "velocity ... loop all" does: no particle is stored,
-// and the sums, in the order of the serial construction, are the same bits on every rank.
+// temperature to kT exactly. Every rank computes them over all the thermal particles of the blocks, in
+// id order, as LAMMPS's "velocity ... loop all" does: no particle is stored, and the sums, in the order of
+// the serial construction, are the same bits on every rank.
 struct ThermalCorrection {
   Vec3 drift;
   Real scale = 1;
 };
 
-ThermalCorrection thermalCorrection(const CaseConfig& c, const PairNoise& gen, std::uint64_t nFluid, Real m) {
+template <class Fn>
+void forThermal(const std::vector<ThermalBlock>& blocks, Fn fn) {
+  for (const ThermalBlock& b : blocks)
+    for (std::uint64_t id = b.first; id < b.first + b.count; ++id) fn(id, b.mass);
+}
+
+ThermalCorrection thermalCorrection(const CaseConfig& c, const PairNoise& gen, const std::vector<ThermalBlock>& blocks) {
   Vec3 mom;
   Real mtot = 0;
-  for (std::uint64_t id = 0; id < nFluid; ++id) {
+  long n = 0;
+  forThermal(blocks, [&](std::uint64_t id, Real m) {
     mom += thermalVelocity(c, gen, id, m) * m;
     mtot += m;
-  }
+    ++n;
+  });
   ThermalCorrection t;
+  if (n == 0) return t;
   for (int a = 0; a < c.dim; ++a) t.drift[a] = mom[a] / mtot;
   Real twoKe = 0;
-  for (std::uint64_t id = 0; id < nFluid; ++id) {
+  forThermal(blocks, [&](std::uint64_t id, Real m) {
     Vec3 v = thermalVelocity(c, gen, id, m);
     for (int a = 0; a < c.dim; ++a) v[a] -= t.drift[a];
     twoKe += m * dot(v, v);
-  }
-  const auto nf = static_cast<long>(nFluid);
-  t.scale = nf > 1 && twoKe > 0 ? std::sqrt(c.kT * c.dim * static_cast<Real>(nf - 1) / twoKe) : 1;
+  });
+  t.scale = n > 1 && twoKe > 0 ? std::sqrt(c.kT * c.dim * static_cast<Real>(n - 1) / twoKe) : 1;
   return t;
 }
 
-// The initial velocities of the local fluid particles; nFluid fluid particles of mass m in all.
-void setInitialVelocities(const CaseConfig& c, std::uint64_t nFluid, Real m, ParticleStore& p) {
+// The initial velocities of the local fluid particles and beads (the particles of `blocks`).
+void setInitialVelocities(const CaseConfig& c, const std::vector<ThermalBlock>& blocks, ParticleStore& p) {
   const std::size_t n = p.nLocal();
   if (c.velocityInit == VelocityInit::Uniform || c.velocityInit == VelocityInit::TaylorGreen) {
     const Real k = 2 * std::numbers::pi / c.box[0];
@@ -101,10 +117,10 @@ void setInitialVelocities(const CaseConfig& c, std::uint64_t nFluid, Real m, Par
   } else if (c.velocityInit == VelocityInit::MaxwellBoltzmann) {
     // Thermal velocities, less the centre-of-mass velocity, rescaled to the temperature kT exactly.
     const PairNoise gen(c.seed ^ 0x5eed5eed5eedULL, ~0ULL);
-    const ThermalCorrection t = thermalCorrection(c, gen, nFluid, m);
+    const ThermalCorrection t = thermalCorrection(c, gen, blocks);
     for (std::size_t i = 0; i < n; ++i) {
       if (p.isWall(i)) continue;
-      const Vec3 v = thermalVelocity(c, gen, p.id[i], m);
+      const Vec3 v = thermalVelocity(c, gen, p.id[i], p.mass[i]);
       for (int a = 0; a < c.dim; ++a) p.v[a][i] = (v[a] - t.drift[a]) * t.scale;
     }
   }
@@ -136,11 +152,15 @@ InitialState buildInitialState(const CaseConfig& c, const Decomposition& d) {
   const Lattice lat(c.dim, c.lattice, c.spacing, c.box);
   const Real m = c.isDpd() ? c.dpd.mass : c.density * lat.cellVolume();
   ParticleStore& p = s.particles;
-  p.types = registry::particleTypes();
+  p.types = registry::particleTypes(c);
   const TypeId fluidType = p.types.id("fluid"), wallType = p.types.id("wall");
   const LatticeBlock fluid{{0, 0, 0}, lat.count, 0};
-  forOwnPoints(lat, d, fluid, [&](const Vec3& x, std::uint64_t id) { p.addLocal(x, {}, m, id, fluidType); });
-  std::uint64_t nextId = fluid.size();
+  std::vector<ThermalBlock> thermal;
+  if (c.fill) {
+    forOwnPoints(lat, d, fluid, [&](const Vec3& x, std::uint64_t id) { p.addLocal(x, {}, m, id, fluidType); });
+    thermal.push_back({0, fluid.size(), m});
+  }
+  std::uint64_t nextId = thermal.empty() ? 0 : fluid.size();
   for (const auto& w : c.walls) {
     const long layers = lat.wallLayers(w.axis, w.thickness > 0 ? w.thickness : c.cutoff);
     LatticeBlock wall{{0, 0, 0}, lat.count, nextId};
@@ -152,7 +172,8 @@ InitialState buildInitialState(const CaseConfig& c, const Decomposition& d) {
     nextId += wall.size();
     s.walls.push_back({w.axis, w.high ? c.box[w.axis] : 0.0, w.high ? -1.0 : 1.0, w.velocity, w.betaMax});
   }
-  setInitialVelocities(c, fluid.size(), m, p);
+  for (const ChainBlock& b : addChains(c, d, s.box, m, nextId, p)) thermal.push_back({b.firstId, b.beads, b.mass});
+  setInitialVelocities(c, thermal, p);
   if (c.leesEdwards.enabled && c.leesEdwards.initialProfile) {
     // The streaming profile u_x = gamma_dot(0) (y - y_mid) on top (as LAMMPS's velocity ramp).
     for (std::size_t i = 0; i < p.nLocal(); ++i) p.v[0][i] += streamingVelocity(s.box, p.position(i)).x;

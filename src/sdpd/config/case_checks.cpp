@@ -86,6 +86,8 @@ void Checker::leesEdwards() const {
 void Checker::box() const {
   const Vec3 step = Lattice(c_.dim, c_.lattice, c_.spacing, Vec3{}).step;  // the steps only
   const std::string stepSource = c_.isDpd() ? fmt::format(", from dpd.density = {}", show(c_.dpd.numberDensity)) : "";
+  // Without fluid particles (lattice.fill = false) and walls, no particle sits on the lattice.
+  const bool onLattice = c_.fill || !c_.walls.empty();
   for (int a = 0; a < c_.dim; ++a) {
     const std::string key = fmt::format("system.box[{}]", a);
     const std::string value = show(c_.box[a]);
@@ -93,9 +95,9 @@ void Checker::box() const {
     if (n > kMaxParticles)
       fail(key, value,
            fmt::format("{:.3g} lattice steps of {} along {}{}: {}", n, step[a], "xyz"[a], stepSource, tooMany_));
-    if (std::round(n) < 1)
+    if (onLattice && std::round(n) < 1)
       fail(key, value, fmt::format("must be at least one lattice step ({} along {})", step[a], "xyz"[a]));
-    if (std::abs(n - std::round(n)) > 1e-6 * n)
+    if (onLattice && std::abs(n - std::round(n)) > 1e-6 * n)
       fail(key, value,
            fmt::format("must be a whole number of lattice steps ({} along {}{}); nearest valid lengths are {} and {}",
                        step[a], "xyz"[a], stepSource, std::floor(n) * step[a], std::ceil(n) * step[a]));
@@ -166,11 +168,13 @@ void checkAcrossSections(const CaseConfig& c, const toml::table& doc) {
 ParticleCount countParticles(const CaseConfig& c) {
   const Lattice lat(c.dim, c.lattice, c.spacing, c.box);
   ParticleCount pc;
-  pc.fluid = 1;
-  for (int a = 0; a < c.dim; ++a) pc.fluid *= static_cast<double>(lat.count[a]);
+  double points = 1;  // of the fluid lattice
+  for (int a = 0; a < c.dim; ++a) points *= static_cast<double>(lat.count[a]);
+  pc.fluid = c.fill ? points : 0;
   for (const auto& w : c.walls)
-    pc.wall += pc.fluid / static_cast<double>(lat.count[w.axis]) *
+    pc.wall += points / static_cast<double>(lat.count[w.axis]) *
                static_cast<double>(lat.wallLayers(w.axis, w.thickness > 0 ? w.thickness : c.cutoff));
+  for (const PolymerConfig& p : c.polymers) pc.beads += static_cast<double>(p.chains) * static_cast<double>(p.beads);
   return pc;
 }
 

@@ -58,10 +58,19 @@ struct GreenKuboConfig {
   bool operator==(const GreenKuboConfig&) const = default;
 };
 
+// [output.polymers]: the shape of the chains of [[polymers]] (observers/polymer_observer.hpp).
+struct PolymerOutputConfig {
+  bool enabled{};
+  long every{};       // sample every N steps
+  long startStep{};   // first step sampled
+  long writeEvery{};  // write the averaged Rouse modes every N steps; 0: only at the end
+  bool operator==(const PolymerOutputConfig&) const = default;
+};
+
 // [[dpd.pairs]]: a_ij and gamma_ij of a pair of particle types. The reader lists every pair but
 // fluid-fluid (dpd.a, dpd.gamma) and wall-wall (no force), types sorted, in type order.
 struct DpdPairConfig {
-  std::array<int, 2> types{};  // TypeIds: indices in registry::particleTypeNames()
+  std::array<int, 2> types{};  // TypeIds: indices in registry::particleTypeNames(c)
   Real a{}, gamma{};
   bool operator==(const DpdPairConfig&) const = default;
 };
@@ -84,6 +93,23 @@ struct LeesEdwardsConfig {
   ShearProtocol shear;
   bool initialProfile{};  // start with the streaming profile u_x = gamma_dot(0) (y - y_mid) added
   bool operator==(const LeesEdwardsConfig&) const = default;
+};
+
+// [[polymers]]: linear bead-spring chains of `beads` beads each, placed as random walks
+// (polymers/chain_builder.hpp) and held together by bonds between consecutive beads
+// (interactions/bond_potential.hpp).
+struct PolymerConfig {
+  std::string type;    // the particle type of the beads
+  long chains{};
+  long beads{};        // per chain
+  Real mass{};         // of a bead; 0: the mass of a fluid particle
+  BondStyle bond{};
+  Real stiffness{};    // K
+  Real maxLength{};    // FENE: R0; harmonic: the longest a bond may stretch
+  Real restLength{};   // harmonic r0
+  Real step{};         // the bond length of the initial random walk
+  Real minDistance{};  // beads start at least this far from every bead placed before them but their bonded neighbour
+  bool operator==(const PolymerConfig&) const = default;
 };
 
 // The parameters of one [[interactions]] entry, of the struct its kind declares
@@ -113,6 +139,7 @@ struct CaseConfig {
   // [lattice]
   LatticeType lattice{};
   Real spacing{};  // DPD: (cell volume factor / dpd.density)^(1/D)
+  bool fill{};     // false: the fluid region starts without fluid particles
   // [initial]
   VelocityInit velocityInit{};
   Vec3 velocityValue;  // uniform velocity
@@ -140,6 +167,8 @@ struct CaseConfig {
   std::vector<WallConfig> walls;
   // [lees_edwards]
   LeesEdwardsConfig leesEdwards;
+  // [[polymers]]
+  std::vector<PolymerConfig> polymers;
   // [[interactions]]
   std::vector<InteractionConfig> interactions;
   // [output]
@@ -148,6 +177,7 @@ struct CaseConfig {
   int progress{};        // -1: when stderr is a terminal, 0: off, 1: on
   ProfileConfig profile;
   GreenKuboConfig greenKubo;
+  PolymerOutputConfig polymerOutput;
   long checkpointEvery{};  // 0: a checkpoint only at the end of the run (and on SIGINT/SIGTERM)
   long trajectoryEvery{};  // 0: no H5MD trajectory
   std::vector<std::string> trajectoryFields;

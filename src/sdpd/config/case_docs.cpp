@@ -55,7 +55,8 @@ constexpr const char* kFooter = R"(### Checks across keys
 Besides the range of each key, a case is refused when:
 
 * `system.box[a]` is not a whole number of lattice steps along a (relative tolerance 1e-6), or
-  shorter than one step; the message gives the nearest valid lengths;
+  shorter than one step, in a case with fluid particles or walls; the message gives the nearest valid
+  lengths;
 * a periodic `system.box[a]` is shorter than 2 `kernel.cutoff` (DPD: `dpd.cutoff`; a pair must meet
   only one periodic image of its partner);
 * a periodic hexagonal lattice has an odd number of rows along y;

@@ -26,10 +26,11 @@ std::string resolvedCaseToml(const CaseConfig& c);
 // docs/case_file.md, generated from the key tables (case_docs.cpp; `sdpd_case_file_docs` writes it).
 std::string caseFileMarkdown();
 
-// Number of particles the case creates (fluid and walls), computed without allocating.
+// Number of particles the case creates (fluid, walls and the beads of [[polymers]]), computed without
+// allocating.
 struct ParticleCount {
-  double fluid = 0, wall = 0;
-  double total() const { return fluid + wall; }
+  double fluid = 0, wall = 0, beads = 0;
+  double total() const { return fluid + wall + beads; }
 };
 ParticleCount countParticles(const CaseConfig& c);
 

@@ -30,6 +30,8 @@ SectionPtr wallsSection();
 SectionPtr leesEdwardsSection();
 SectionPtr outputSection();
 SectionPtr provenanceSection();
+// case_schema_polymers.cpp
+SectionPtr polymersSection();
 // case_schema_interactions.cpp
 SectionPtr interactionsSection();
 

@@ -116,18 +116,18 @@ SectionPtr eosSection() {
 }
 
 // Whether the type pair t is (name, name).
-bool isTypePair(const std::array<int, 2>& t, const char* name) {
-  return t[0] == t[1] && t[0] == static_cast<int>(registry::particleTypes().id(name));
+bool isTypePair(const std::array<int, 2>& t, const char* name, const CC& c) {
+  return t[0] == t[1] && t[0] == static_cast<int>(registry::particleTypes(c).id(name));
 }
 
 // [[dpd.pairs]]: every pair of particle types but fluid-fluid (dpd.a, dpd.gamma) and wall-wall (frozen:
 // no force), with the values in use, listed or not.
 void completeDpdPairs(std::vector<DpdPairConfig>& pairs, const CC& c) {
   std::vector<DpdPairConfig> all;
-  const int types = static_cast<int>(registry::particleTypes().size());
+  const int types = static_cast<int>(registry::particleTypes(c).size());
   for (int s = 0; s < types; ++s)
     for (int t = s; t < types; ++t) {
-      if (isTypePair({s, t}, "fluid") || isTypePair({s, t}, "wall")) continue;
+      if (isTypePair({s, t}, "fluid", c) || isTypePair({s, t}, "wall", c)) continue;
       DpdPairConfig pc{{s, t}, c.dpd.a, c.dpd.gamma};
       for (const DpdPairConfig& o : pairs)
         if (o.types == pc.types) pc = o;
@@ -142,11 +142,11 @@ SectionPtr dpdPairsSection() {
       "pairs", [](auto& c) -> auto& { return c.dpd.pairs; },
       std::vector<Key<P>>{
           key<P>("types", &P::types, TypePair{})
-              .required([](const CC&) { return TypePair::expected(); })
+              .required([](const CC& c) { return TypePair::expected(c); })
               .check(
-                  [](const std::array<int, 2>& ty, const P&, const CC&) { return !isTypePair(ty, "fluid"); },
+                  [](const std::array<int, 2>& ty, const P&, const CC& c) { return !isTypePair(ty, "fluid", c); },
                   [](const P&, const CC&) { return std::string("the fluid-fluid pair is set by dpd.a and dpd.gamma"); })
-              .check([](const std::array<int, 2>& ty, const P&, const CC&) { return !isTypePair(ty, "wall"); },
+              .check([](const std::array<int, 2>& ty, const P&, const CC& c) { return !isTypePair(ty, "wall", c); },
                      [](const P&, const CC&) {
                        return std::string("wall particles are frozen: a wall-wall pair has no force");
                      })
@@ -239,7 +239,11 @@ SectionPtr latticeSection() {
            .unit("L")
            .doc("nearest-neighbour distance Delta; the particle volume is Delta^D (hexagonal: sqrt(3)/2 Delta^2). "
                 "With `model.type = \"dpd\"` one particle per lattice cell gives Delta = rho^(-1/D) (hexagonal: "
-                "(2/(sqrt(3) rho))^(1/2)) from `dpd.density`")});
+                "(2/(sqrt(3) rho))^(1/2)) from `dpd.density`"),
+       key<CC>("fill", &CC::fill, Boolean{})
+           .def(true)
+           .doc("`false`: no fluid particles (the beads of [[polymers]] only, e.g. chains with a Langevin "
+                "thermostat and no solvent); the spacing still sets the fluid particle mass")});
   t->doc = SectionDoc{"", "The fluid starts on a regular lattice with points at cell centres, (k + 1/2) step_a.", ""};
   return t;
 }

@@ -93,6 +93,32 @@ SectionPtr profileSection() {
   return t;
 }
 
+void checkPolymersPresent(const PolymerOutputConfig&, const CC& c, const TableCtx& ctx) {
+  if (c.polymers.empty()) ctx.failAtTable("", "an [output.polymers] section", "needs chains: a [[polymers]] entry");
+}
+
+SectionPtr polymerOutputSection() {
+  using O = PolymerOutputConfig;
+  auto t = table<O>(
+      "polymers", [](auto& c) -> auto& { return c.polymerOutput; },
+      {steps<O>("every", &O::every, 1, 100).unit("steps").doc("sample every N steps"),
+       steps<O>("start_step", &O::startStep, 0, 0).unit("steps").doc("first step sampled"),
+       steps<O>("write_every", &O::writeEvery, 0, 0)
+           .unit("steps")
+           .doc("also write the averaged Rouse modes every N steps; `0`: only at the end")});
+  t->presence(&O::enabled).validate(checkPolymersPresent);
+  t->doc = SectionDoc{
+      "(present: the shape of the chains of [[polymers]])", "",
+      "`polymers.csv`, one row per sample and [[polymers]] entry: `step`, `time`, `polymer` (the entry), the "
+      "means over its chains of `rg2` (R_g^2 = (1/N) sum_n |R_n - R_cm|^2), `re2` (|R_N - R_1|^2) and "
+      "`bond2` (the squared bond length), from the unwrapped bead positions.\n`polymer_modes.csv`: per entry "
+      "and Rouse mode p = 1 .. N-1 (X_p = (1/N) sum_n R_n cos(p pi (n - 1/2)/N)), the average `xp2` of "
+      "|X_p|^2 over the chains and samples, and `xp2_ideal` = <b^2>/(8 N sin^2(p pi/(2N))) from the measured "
+      "mean squared bond: what an ideal chain (no excluded volume) has exactly. The running sums are part "
+      "of the checkpoint."};
+  return t;
+}
+
 SectionPtr greenKuboSection() {
   using G = GreenKuboConfig;
   auto t = table<G>(
@@ -374,7 +400,7 @@ SectionPtr outputSection() {
            .doc("the per-particle fields of the trajectory: `\"position\"`, `\"velocity\"`, `\"force\"`, "
                 "`\"density\"` (mass density m d_i), `\"pressure\"` (one frame per output step), `\"mass\"`, "
                 "`\"id\"`, `\"type\"` (written once; `type` is the H5MD `species`, 0 fluid, 1 wall)")});
-  t->child(profileSection()).child(greenKuboSection());
+  t->child(profileSection()).child(greenKuboSection()).child(polymerOutputSection());
   t->doc = SectionDoc{"", "",
                       "A run continued with `--restart` continues these outputs from the checkpoint's step (README,\n"
                       "\"Output, checkpoints and restart\"); the keys may differ from the first run's, except that an\n"

@@ -17,6 +17,7 @@ enum class EosType { Ideal, Linear, Tait, VanDerWaals };
 enum class NoiseVariates { Gaussian, Uniform };
 enum class VelocityInit { Zero, Uniform, TaylorGreen, MaxwellBoltzmann };
 enum class LatticeType { Square, Hexagonal, Cubic };
+enum class BondStyle { Fene, Harmonic };
 
 template <class E>
 struct EnumNames;
@@ -58,6 +59,11 @@ template <>
 struct EnumNames<LatticeType> {
   static constexpr NameTable<LatticeType, 3> values{
       {{LatticeType::Square, "square"}, {LatticeType::Hexagonal, "hexagonal"}, {LatticeType::Cubic, "cubic"}}};
+};
+
+template <>
+struct EnumNames<BondStyle> {
+  static constexpr NameTable<BondStyle, 2> values{{{BondStyle::Fene, "fene"}, {BondStyle::Harmonic, "harmonic"}}};
 };
 
 template <class E>

@@ -4,8 +4,12 @@
 
 namespace sdpd::registry {
 
-ParticleTypes particleTypes() { return ParticleTypes({"fluid", "wall"}); }
-std::vector<std::string> particleTypeNames() { return particleTypes().names(); }
+ParticleTypes particleTypes(const CaseConfig& c) {
+  ParticleTypes t({"fluid", "wall"});
+  for (const PolymerConfig& pc : c.polymers) t.add(pc.type);
+  return t;
+}
+std::vector<std::string> particleTypeNames(const CaseConfig& c) { return particleTypes(c).names(); }
 
 Kernel makeKernel(KernelType type, int dim, Real cutoff) {
   switch (type) {
@@ -42,7 +46,7 @@ DpdParams makeDpdParams(const CaseConfig& c) {
   p.kT = c.kT;
   p.dt = *c.dt;
   p.gaussian = c.noiseVariates == NoiseVariates::Gaussian;
-  const ParticleTypes types = particleTypes();
+  const ParticleTypes types = particleTypes(c);
   p.pairs = TypePairTable<DpdCoefficients>(types.size(), {c.dpd.a, c.dpd.gamma});
   for (const DpdPairConfig& pc : c.dpd.pairs)
     p.set(static_cast<TypeId>(pc.types[0]), static_cast<TypeId>(pc.types[1]), {pc.a, pc.gamma});

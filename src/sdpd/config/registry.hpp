@@ -10,10 +10,10 @@
 
 namespace sdpd::registry {
 
-// The particle types of a case ("fluid", "wall"), which the set-up registers in the store, and their names
-// in TypeId order.
-ParticleTypes particleTypes();
-std::vector<std::string> particleTypeNames();
+// The particle types of a case, which the set-up registers in the store: "fluid", "wall", then the bead
+// types of [[polymers]] in the order they first appear; and their names in TypeId order.
+ParticleTypes particleTypes(const CaseConfig& c);
+std::vector<std::string> particleTypeNames(const CaseConfig& c);
 
 Kernel makeKernel(KernelType type, int dim, Real cutoff);
 Eos makeEos(const EosConfig& e, Real rho0);

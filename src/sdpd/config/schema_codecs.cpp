@@ -1,6 +1,7 @@
 #include "sdpd/config/schema_codecs.hpp"
 
 #include <algorithm>
+#include <cctype>
 
 #include "sdpd/config/registry.hpp"
 
@@ -105,38 +106,83 @@ void Window::put(toml::table& t, std::string_view k, const Value& v, const CaseC
   if (v) t.insert(k, toml::array{(*v)[0], (*v)[1]});
 }
 
-std::string TypePair::expected() {
-  return fmt::format("an array of two particle types, each one of: {}", fmt::join(registry::particleTypeNames(), ", "));
+OwnName::Value OwnName::read(const At& at, const CaseConfig&) const {
+  const auto s = at.node.value_exact<std::string>();
+  if (!s) at.fail("expected a string: " + allowed());
+  const bool word = !s->empty() && std::islower(static_cast<unsigned char>((*s)[0])) &&
+                    std::all_of(s->begin(), s->end(), [](char ch) {
+                      return std::islower(static_cast<unsigned char>(ch)) || std::isdigit(static_cast<unsigned char>(ch)) || ch == '_';
+                    });
+  if (!word || std::find(taken.begin(), taken.end(), *s) != taken.end()) at.fail(allowed());
+  return *s;
 }
-TypePair::Value TypePair::read(const At& at, const CaseConfig&) const {
-  const std::vector<std::string> names = registry::particleTypeNames();
+std::string OwnName::allowed() const {
+  return fmt::format("a name of lower-case letters, digits and '_', starting with a letter, other than {}",
+                     quotedList(taken));
+}
+
+namespace {
+// The names of the particle types of the case read so far; without a case, those of every case.
+std::vector<std::string> typeNames(const CaseConfig& c) { return registry::particleTypeNames(c); }
+std::vector<std::string> typeNames() { return typeNames(CaseConfig{}); }
+std::string typeList(const std::vector<std::string>& names) {
+  return fmt::format("{} (and the bead types of [[polymers]])", fmt::join(names, ", "));
+}
+}  // namespace
+
+std::string TypePair::expected(const CaseConfig& c) {
+  return fmt::format("an array of two particle types, each one of: {}", fmt::join(typeNames(c), ", "));
+}
+TypePair::Value TypePair::read(const At& at, const CaseConfig& c) const {
+  const std::vector<std::string> names = typeNames(c);
   const toml::array* types = at.node.as_array();
-  if (!types || types->size() != 2) at.fail(expected());
+  if (!types || types->size() != 2) at.fail(expected(c));
   Value out{};
   for (std::size_t e = 0; e < 2; ++e) {
     const auto name = types->get(e)->value_exact<std::string>();
     const auto it = name ? std::find(names.begin(), names.end(), *name) : names.end();
-    if (it == names.end()) at.fail(expected());
+    if (it == names.end()) at.fail(expected(c));
     out[e] = static_cast<int>(it - names.begin());
   }
   std::sort(out.begin(), out.end());
   return out;
 }
-void TypePair::put(toml::table& t, std::string_view k, const Value& v, const CaseConfig&) const {
-  const std::vector<std::string> names = registry::particleTypeNames();
+void TypePair::put(toml::table& t, std::string_view k, const Value& v, const CaseConfig& c) const {
+  const std::vector<std::string> names = typeNames(c);
   t.insert(k, toml::array{names[v[0]], names[v[1]]});
 }
 std::string TypePair::text(const Value& v) const {
-  const std::vector<std::string> names = registry::particleTypeNames();
+  const std::vector<std::string> names = typeNames();
   return fmt::format("`[\"{}\", \"{}\"]`", names[v[0]], names[v[1]]);
 }
-std::string TypePair::allowed() const { return "two of " + quotedList(registry::particleTypeNames()); }
+std::string TypePair::allowed() const { return "two of " + typeList(typeNames()); }
+
+TypeList::Value TypeList::read(const At& at, const CaseConfig& c) const {
+  const std::vector<std::string> names = typeNames(c);
+  Value out;
+  for (const std::string& n : readNames(at, names))
+    out.push_back(static_cast<int>(std::find(names.begin(), names.end(), n) - names.begin()));
+  return out;
+}
+void TypeList::put(toml::table& t, std::string_view k, const Value& v, const CaseConfig& c) const {
+  const std::vector<std::string> names = typeNames(c);
+  toml::array a;
+  for (int type : v) a.push_back(names[static_cast<std::size_t>(type)]);
+  t.insert(k, std::move(a));
+}
+std::string TypeList::text(const Value& v) const {
+  const std::vector<std::string> names = typeNames();
+  std::vector<std::string> q;
+  for (int type : v) q.push_back(fmt::format("\"{}\"", names[static_cast<std::size_t>(type)]));
+  return fmt::format("`[{}]`", fmt::join(q, ", "));
+}
+std::string TypeList::allowed() const { return "distinct particle types: " + typeList(typeNames()); }
 
 TypePairs::Value TypePairs::read(const At& at, const CaseConfig& c) const {
   const toml::array* list = at.node.as_array();
   if (!list || list->empty() || !list->get(0)->is_array())
     at.fail(fmt::format(R"(a non-empty array of type pairs such as [["fluid", "fluid"]], each of two of: {})",
-                        fmt::join(registry::particleTypeNames(), ", ")));
+                        fmt::join(typeNames(c), ", ")));
   Value out;
   for (std::size_t e = 0; e < list->size(); ++e) {
     const At element = at.element(e);
@@ -146,14 +192,14 @@ TypePairs::Value TypePairs::read(const At& at, const CaseConfig& c) const {
   }
   return out;
 }
-void TypePairs::put(toml::table& t, std::string_view k, const Value& v, const CaseConfig&) const {
-  const std::vector<std::string> names = registry::particleTypeNames();
+void TypePairs::put(toml::table& t, std::string_view k, const Value& v, const CaseConfig& c) const {
+  const std::vector<std::string> names = typeNames(c);
   toml::array list;
   for (const auto& pair : v) list.push_back(toml::array{names[pair[0]], names[pair[1]]});
   t.insert(k, std::move(list));
 }
 std::string TypePairs::text(const Value& v) const {
-  const std::vector<std::string> names = registry::particleTypeNames();
+  const std::vector<std::string> names = typeNames();
   std::vector<std::string> pairs;
   for (const auto& pair : v) pairs.push_back(fmt::format("[\"{}\", \"{}\"]", names[pair[0]], names[pair[1]]));
   return fmt::format("`[{}]`", fmt::join(pairs, ", "));

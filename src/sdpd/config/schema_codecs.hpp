@@ -114,6 +114,16 @@ struct Flags {
   std::string allowed() const { return "D booleans"; }
 };
 
+// A name of one's own: lower-case letters, digits and '_', starting with a letter, not one of `taken`.
+struct OwnName {
+  using Value = std::string;
+  std::vector<std::string> taken;
+  Value read(const At& at, const CaseConfig&) const;
+  void put(toml::table& t, std::string_view k, const Value& v, const CaseConfig&) const { t.insert(k, v); }
+  std::string text(const Value& v) const { return fmt::format("`\"{}\"`", v); }
+  std::string allowed() const;
+};
+
 // Distinct names from a list.
 struct Names {
   using Value = std::vector<std::string>;
@@ -143,14 +153,23 @@ struct Window {
   std::string allowed() const { return "two times, 0 <= from < to"; }
 };
 
-// Two particle type names, as TypeIds (registry::particleTypes()) in increasing order.
+// Two particle type names, as TypeIds (registry::particleTypes(c) of the case read so far) in increasing order.
 struct TypePair {
   using Value = std::array<int, 2>;
   Value read(const At& at, const CaseConfig&) const;
   void put(toml::table& t, std::string_view k, const Value& v, const CaseConfig&) const;
   std::string text(const Value& v) const;
   std::string allowed() const;
-  static std::string expected();
+  static std::string expected(const CaseConfig& c);
+};
+
+// Distinct particle type names of the case read so far, as TypeIds.
+struct TypeList {
+  using Value = std::vector<int>;
+  Value read(const At& at, const CaseConfig& c) const;
+  void put(toml::table& t, std::string_view k, const Value& v, const CaseConfig& c) const;
+  std::string text(const Value& v) const;
+  std::string allowed() const;
 };
 
 // Distinct pairs of particle type names, [["fluid", "fluid"], ...], each as a TypePair.

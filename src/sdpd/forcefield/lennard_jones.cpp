@@ -65,8 +65,8 @@ const InteractionKind& LennardJones::kind() {
        ""},
       {key<P>("pairs", &P::pairs, TypePairs{})
            .def(
-               [](const CaseConfig&) {
-                 const int fluid = registry::particleTypes().id("fluid");
+               [](const CaseConfig& c) {
+                 const int fluid = registry::particleTypes(c).id("fluid");
                  return std::vector<std::array<int, 2>>{{fluid, fluid}};
                },
                R"(`[["fluid", "fluid"]]`)")
@@ -86,8 +86,8 @@ const InteractionKind& LennardJones::kind() {
   return k;
 }
 
-LennardJones::LennardJones(const InteractionSetup& /*s*/, const LennardJonesParams& p)
-    : coefficients_(registry::particleTypes().size()), cutoff_(p.cutoff) {
+LennardJones::LennardJones(const InteractionSetup& setup, const LennardJonesParams& p)
+    : coefficients_(registry::particleTypes(setup.config).size()), cutoff_(p.cutoff) {
   for (const auto& [s, t] : p.pairs)
     coefficients_.set(static_cast<std::size_t>(s), static_cast<std::size_t>(t),
                       LennardJonesCoefficients(p.epsilon, p.sigma, p.cutoff, p.shift));

@@ -1,8 +1,10 @@
 #include "sdpd/forcefield/registry.hpp"
 
 #include "sdpd/config/interaction_kind.hpp"
+#include "sdpd/forcefield/bonds.hpp"
 #include "sdpd/forcefield/boundary_interactions.hpp"
 #include "sdpd/forcefield/dpd_interaction.hpp"
+#include "sdpd/forcefield/langevin.hpp"
 #include "sdpd/forcefield/lennard_jones.hpp"
 #include "sdpd/forcefield/sdpd_interactions.hpp"
 
@@ -17,10 +19,10 @@ std::unique_ptr<Interaction> make(const InteractionSetup& s) {
   return I::usedBy(s.config) ? std::make_unique<I>(s) : nullptr;
 }
 
-// In list order within a stage: the body force is added after the pair forces of the model, the
-// [[interactions]] entries after it.
+// In list order within a stage: the body force is added after the pair forces of the model, then the
+// bonds, the [[interactions]] entries after them.
 constexpr Maker kKinds[] = {
-    make<SdpdDensity>, make<WallPressure>, make<SdpdForce>, make<DpdForce>, make<BodyForce>,
+    make<SdpdDensity>, make<WallPressure>, make<SdpdForce>, make<DpdForce>, make<BodyForce>, make<Bonds>,
 };
 
 }  // namespace
@@ -29,6 +31,7 @@ constexpr Maker kKinds[] = {
 const std::vector<const InteractionKind*>& interactionKinds() {
   static const std::vector<const InteractionKind*> kinds = {
       &LennardJones::kind(),
+      &Langevin::kind(),
   };
   return kinds;
 }

@@ -213,10 +213,19 @@ void Checkpoint::load(hid_t root, const Communicator& comm) {
     if (!name.starts_with(fieldPrefix)) continue;
     const std::string field = name.substr(fieldPrefix.size());
     if (std::find(core.begin(), core.end(), field) != core.end()) continue;
+    int components = 0;
     if (version_ == 1 && field.find('/') == std::string::npos && r.dims.size() == 2)
-      slice_.addField(field, static_cast<int>(r.dims[1]), FieldPolicy::Persistent);
+      components = static_cast<int>(r.dims[1]);
     else if (version_ == 2 && (r.dims.size() == 1 || r.dims.size() == 2))
-      slice_.addField(field, r.dims.size() == 2 ? static_cast<int>(r.dims[1]) : 1, FieldPolicy::Persistent);
+      components = r.dims.size() == 2 ? static_cast<int>(r.dims[1]) : 1;
+    if (components == 0) continue;
+    // Of the element type of its dataset (a type no named field has is refused below, by name and type).
+    if (r.type == "i32")
+      slice_.addField<std::int32_t>(field, components, FieldPolicy::Persistent);
+    else if (r.type == "i64")
+      slice_.addField<std::int64_t>(field, components, FieldPolicy::Persistent);
+    else
+      slice_.addField(field, components, FieldPolicy::Persistent);
   }
   // This rank's slice of every array, each dataset checked for its type and shape.
   const auto rank = static_cast<std::uint64_t>(comm.rank()), ranks = static_cast<std::uint64_t>(comm.size());

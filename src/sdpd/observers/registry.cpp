@@ -6,6 +6,7 @@
 #include "sdpd/observers/checkpoint_writer.hpp"
 #include "sdpd/observers/green_kubo_observer.hpp"
 #include "sdpd/observers/particle_outputs.hpp"
+#include "sdpd/observers/polymer_observer.hpp"
 #include "sdpd/observers/profile_observer.hpp"
 #include "sdpd/observers/progress_line.hpp"
 #include "sdpd/observers/thermo_log.hpp"
@@ -22,6 +23,7 @@ void addObservers(ObserverList& list, const CaseConfig& c, Real dt) {
     list.add(std::make_unique<GreenKuboWriter>(c, sampler));
   }
   if (profile) list.add(std::make_unique<ProfileWriter>(c, *profile));
+  if (c.polymerOutput.enabled) list.add(std::make_unique<PolymerObserver>(c));
   if (c.trajectoryEvery > 0) list.add(std::make_unique<Trajectory>(c));
   list.add(std::make_unique<CheckpointWriter>(c, list));
   list.add(std::make_unique<ProgressLine>());

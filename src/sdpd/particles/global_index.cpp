@@ -4,14 +4,15 @@
 
 namespace sdpd {
 
-void GlobalIndex::rebuild(const ParticleStore& p) {
+void GlobalIndex::rebuild(const ParticleStore& p, const std::vector<std::int64_t>* only) {
   first_.clear();
-  first_.reserve(p.size());
+  if (!only) first_.reserve(p.size());
   next_.assign(p.size(), kAbsent);
   // Backwards, each copy put in front of the later ones: every chain runs in store order, so it starts
   // with the local copy (locals come first).
   for (std::size_t k = p.size(); k-- > 0;) {
     const auto i = static_cast<std::uint32_t>(k);
+    if (only && (*only)[k] < 0) continue;
     const auto [it, inserted] = first_.try_emplace(p.id[i], i);
     if (!inserted) {
       next_[i] = it->second;

@@ -23,7 +23,9 @@ class GlobalIndex {
 
   GlobalIndex() = default;
   explicit GlobalIndex(const ParticleStore& p) { rebuild(p); }
-  void rebuild(const ParticleStore& p);
+  // Indexes every copy of every particle; with `only`, a per-particle field of p (e.g. the molecule
+  // ids), just the particles whose value there is >= 0 (the others are absent).
+  void rebuild(const ParticleStore& p, const std::vector<std::int64_t>* only = nullptr);
 
   // The local copy of `id`, or where this rank holds ghosts only, the first of them; kAbsent where it
   // holds none.

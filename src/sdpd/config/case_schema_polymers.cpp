@@ -1,0 +1,93 @@
+// The key table of [[polymers]]: linear bead-spring chains (polymers/chain_builder.hpp) with bonds
+// between consecutive beads (interactions/bond_potential.hpp).
+#include <fmt/format.h>
+
+#include "sdpd/config/case_schema.hpp"
+
+namespace sdpd::schema {
+namespace {
+
+using CC = CaseConfig;
+using P = PolymerConfig;
+
+// The bond keys that belong to the other style are refused; the initial bond length must be one that the
+// bond can have.
+void checkBond(const P& p, const std::vector<P>&, const TableCtx& ctx) {
+  if (p.bond == BondStyle::Fene && ctx.given("rest_length"))
+    ctx.failKey("rest_length", "only with bond = \"harmonic\" (a FENE bond has no rest length; leave it out)");
+  if (p.bond == BondStyle::Harmonic && !(p.restLength < p.maxLength))
+    ctx.failAtTable("rest_length", fmt::format("{}", p.restLength), fmt::format("< max_length = {}", p.maxLength));
+  if (!(p.step < p.maxLength))
+    ctx.failAtTable("step", fmt::format("{}", p.step),
+                    fmt::format("< max_length = {} (the bond must be able to have it)", p.maxLength));
+}
+
+}  // namespace
+
+SectionPtr polymersSection() {
+  auto t = std::make_shared<Array<P>>(
+      "polymers", [](auto& c) -> auto& { return c.polymers; },
+      std::vector<Key<P>>{
+          key<P>("type", &P::type, OwnName{{"fluid", "wall"}})
+              .def(std::string("bead"))
+              .doc("the particle type of the beads (entries may share one): the type that [[dpd.pairs]] and "
+                   "[[interactions]] pairs name"),
+          key<P>("chains", &P::chains, Integer<long>{1, 1L << 40})
+              .required([](const CC&) { return std::string("an integer >= 1"); })
+              .doc("number of chains"),
+          key<P>("beads", &P::beads, Integer<long>{2, 1L << 30})
+              .required([](const CC&) { return std::string("an integer >= 2"); })
+              .doc("beads per chain N"),
+          key<P>("mass", &P::mass, Number{})
+              .def(0)
+              .check(nonNegative("(0: the mass of a fluid particle)"))
+              .unit("M")
+              .doc("bead mass; `0`: that of a fluid particle (SDPD: rho0 times the particle volume; DPD: dpd.mass)"),
+          key<P>("bond", &P::bond, Choice<BondStyle>{})
+              .def(BondStyle::Fene)
+              .doc("`\"fene\"`: U = -K R0^2/2 ln[1 - (r/R0)^2] (R0 = max_length); `\"harmonic\"`: "
+                   "U = K/2 (r - r0)^2 (r0 = rest_length)"),
+          key<P>("stiffness", &P::stiffness, Number{})
+              .def(30)
+              .check(positive())
+              .unit("M/T^2")
+              .doc("K (energy per length squared; 30 kT/sigma^2 in the Kremer-Grest model)"),
+          key<P>("max_length", &P::maxLength, Number{})
+              .def(1.5)
+              .check(positive())
+              .unit("L")
+              .doc("FENE: R0, the length a bond cannot reach; harmonic: the longest a bond may stretch. A bond "
+                   "longer stops the run; the ghost layer is at least this wide"),
+          key<P>("rest_length", &P::restLength, Number{})
+              .def(0)
+              .check(nonNegative())
+              .writeIf([](const P& p) { return p.bond == BondStyle::Harmonic; })
+              .unit("L")
+              .doc("harmonic: r0 (with `bond = \"fene\"` not allowed)"),
+          key<P>("step", &P::step, Number{})
+              .def(0.97)
+              .check(positive())
+              .unit("L")
+              .doc("bond length of the initial random walk (0.97 sigma is the mean of the Kremer-Grest bond)"),
+          key<P>("min_distance", &P::minDistance, Number{})
+              .def(0)
+              .check(nonNegative("(0: no check)"))
+              .unit("L")
+              .doc("every bead starts at least this far from the beads placed before it (all chains), but its "
+                   "bonded neighbour: a self-avoiding start for chains with excluded volume")});
+  t->validate(checkBond);
+  t->doc =
+      SectionDoc{"(an array of tables, one per kind of chain)",
+                 "Linear chains of `beads` beads each, with a bond between consecutive beads. Each chain starts as a "
+                 "random walk of steps `step` from a uniformly drawn first bead (periodic axes wrap; along a wall "
+                 "axis the walk stays in the fluid region), drawn from the case's seed. The beads are particles of "
+                 "their own type on top of the fluid's (a fluid model with `lattice.fill = false` has beads only); "
+                 "each chain is a molecule (the `molecule` field of the outputs) of consecutive global ids. Bonds "
+                 "act between the two beads only; non-bonded bead interactions come from the fluid model "
+                 "([[dpd.pairs]]) and from [[interactions]] (e.g. WCA: `type = \"lj\"`, `pairs = [[\"bead\", "
+                 "\"bead\"]]`).",
+                 ""};
+  return t;
+}
+
+}  // namespace sdpd::schema

@@ -1,0 +1,221 @@
+#include "sdpd/polymers/chain_builder.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <unordered_map>
+
+#include "sdpd/core/error.hpp"
+#include "sdpd/core/pair_noise.hpp"
+#include "sdpd/domain/box.hpp"
+#include "sdpd/domain/decomposition.hpp"
+#include "sdpd/particles/structure_fields.hpp"
+#include "sdpd/polymers/bond_topology.hpp"
+
+namespace sdpd {
+namespace {
+
+constexpr int kBeadTries = 200;   // draws of one bead before its chain starts over
+constexpr int kChainTries = 100;  // starts of one chain before the placement gives up
+
+// The beads placed so far, in a grid of cells at least min_distance wide (wrapped positions), to find
+// the beads near a new one.
+class PlacedBeads {
+ public:
+  PlacedBeads(const CaseConfig& c, Real minDistance) : c_(c), d_(minDistance) {
+    for (int a = 0; a < 3; ++a)
+      cells_[a] = a < c.dim && d_ > 0 ? std::max(1L, static_cast<long>(std::floor(c.box[a] / d_))) : 1;
+  }
+  // Whether x keeps min_distance from every bead placed but `except` (the index of its bonded predecessor).
+  bool clear(const Vec3& x, std::size_t except) const {
+    if (d_ <= 0) return true;
+    const auto home = cellOf(x);
+    std::vector<long> seen;
+    const long zRange = c_.dim == 3 ? 1 : 0;
+    for (long dz = -zRange; dz <= zRange; ++dz)
+      for (long dy = -1; dy <= 1; ++dy)
+        for (long dx = -1; dx <= 1; ++dx) {
+          const long key = keyOf({home[0] + dx, home[1] + dy, home[2] + dz});
+          if (key < 0 || std::find(seen.begin(), seen.end(), key) != seen.end()) continue;
+          seen.push_back(key);
+          const auto it = cell_.find(key);
+          if (it == cell_.end()) continue;
+          for (std::size_t k : it->second)
+            if (k != except && distance2(x, beads_[k]) < d_ * d_) return false;
+        }
+    return true;
+  }
+  void add(const Vec3& x) {
+    if (d_ > 0) cell_[keyOf(cellOf(x))].push_back(beads_.size());
+    beads_.push_back(wrapped(x));
+  }
+  // Removes the beads from index `from` on (a chain that starts over).
+  void truncate(std::size_t from) {
+    for (std::size_t k = from; k < beads_.size(); ++k) {
+      auto& list = cell_[keyOf(cellOf(beads_[k]))];
+      list.erase(std::find(list.begin(), list.end(), k));
+    }
+    beads_.resize(from);
+  }
+  std::size_t size() const { return beads_.size(); }
+
+ private:
+  Vec3 wrapped(Vec3 x) const {
+    for (int a = 0; a < c_.dim; ++a)
+      if (c_.periodic[a]) x[a] -= std::floor(x[a] / c_.box[a]) * c_.box[a];
+    return x;
+  }
+  std::array<long, 3> cellOf(const Vec3& x) const {
+    const Vec3 w = wrapped(x);
+    std::array<long, 3> k{0, 0, 0};
+    for (int a = 0; a < c_.dim; ++a)
+      k[a] = std::clamp(static_cast<long>(w[a] / c_.box[a] * static_cast<Real>(cells_[a])), 0L, cells_[a] - 1);
+    return k;
+  }
+  // The key of cell k (wrapped along periodic axes), -1 outside the region along a non-periodic one.
+  long keyOf(std::array<long, 3> k) const {
+    for (int a = 0; a < 3; ++a) {
+      if (c_.periodic[a] || a >= c_.dim) k[a] = ((k[a] % cells_[a]) + cells_[a]) % cells_[a];
+      if (k[a] < 0 || k[a] >= cells_[a]) return -1;
+    }
+    return k[0] + cells_[0] * (k[1] + cells_[1] * k[2]);
+  }
+  // The squared distance of x to bead y, the nearest image along periodic axes.
+  Real distance2(const Vec3& x, const Vec3& y) const {
+    Real s = 0;
+    const Vec3 w = wrapped(x);
+    for (int a = 0; a < c_.dim; ++a) {
+      Real d = w[a] - y[a];
+      if (c_.periodic[a]) d -= std::round(d / c_.box[a]) * c_.box[a];
+      s += d * d;
+    }
+    return s;
+  }
+
+  const CaseConfig& c_;
+  Real d_;
+  std::array<long, 3> cells_{};
+  std::unordered_map<long, std::vector<std::size_t>> cell_;
+  std::vector<Vec3> beads_;  // wrapped
+};
+
+// The draws of one entry: uniform points in the region and unit vectors.
+class Draws {
+ public:
+  Draws(const CaseConfig& c, std::size_t entry) : c_(c), gen_(c.seed ^ 0xc4a1cULL, entry) {}
+  // Draw `attempt` (counted over the entry's chain) for bead `bead`, its index in the entry.
+  Vec3 point(std::uint64_t bead, std::uint64_t attempt) const {
+    const auto w = gen_.words(bead, kHigh + attempt, 0);
+    Vec3 x;
+    for (int a = 0; a < c_.dim; ++a) x[a] = (static_cast<Real>(w[a]) + 0.5) * 0x1p-32 * c_.box[a];
+    return x;
+  }
+  Vec3 direction(std::uint64_t bead, std::uint64_t attempt) const {
+    for (std::uint32_t block = 1;; ++block) {
+      const auto z = gen_.normals(bead, kHigh + attempt, block);
+      Vec3 u;
+      for (int a = 0; a < c_.dim; ++a) u[a] = z[a];
+      const Real n = std::sqrt(dot(u, u));
+      if (n > 1e-12) return u * (1 / n);  // isotropic: a normalised Gaussian vector
+    }
+  }
+
+ private:
+  static constexpr std::uint64_t kHigh = 1ULL << 62;  // above every bead index: the pair (bead, attempt) is ordered
+  const CaseConfig& c_;
+  PairNoise gen_;
+};
+
+bool inRegion(const CaseConfig& c, const Vec3& x) {
+  for (int a = 0; a < c.dim; ++a)
+    if (!c.periodic[a] && (x[a] < 0 || x[a] > c.box[a])) return false;
+  return true;
+}
+
+}  // namespace
+
+std::vector<Vec3> placeChains(const CaseConfig& c) {
+  Real minDistance = 0;
+  for (const PolymerConfig& pc : c.polymers) minDistance = std::max(minDistance, pc.minDistance);
+  PlacedBeads placed(c, minDistance);
+  std::vector<Vec3> out;
+  for (std::size_t k = 0; k < c.polymers.size(); ++k) {
+    const PolymerConfig& pc = c.polymers[k];
+    const Draws draw(c, k);
+    const PlacedBeads* check = pc.minDistance > 0 ? &placed : nullptr;
+    for (long chain = 0; chain < pc.chains; ++chain) {
+      const std::size_t first = out.size();
+      std::uint64_t attempt = 0;
+      for (int start = 0;; ++start) {
+        if (start == kChainTries)
+          throw ConfigError(fmt::format(
+              "{}: polymers[{}]: chain {} finds no room: its beads cannot keep min_distance = {} from the {} beads "
+              "placed before them (tried {} times); lower polymers[{}].min_distance, the number of chains or beads, "
+              "or enlarge system.box",
+              c.sourceFile, k, chain, pc.minDistance, placed.size(), kChainTries, k));
+        bool ok = true;
+        for (long n = 0; n < pc.beads && ok; ++n) {
+          const auto bead = static_cast<std::uint64_t>(chain * pc.beads + n);
+          ok = false;
+          for (int t = 0; t < kBeadTries && !ok; ++t, ++attempt) {
+            const Vec3 x = n == 0 ? draw.point(bead, attempt) : out.back() + draw.direction(bead, attempt) * pc.step;
+            if (!inRegion(c, x) || (check && !check->clear(x, n == 0 ? placed.size() : placed.size() - 1))) continue;
+            out.push_back(x);
+            placed.add(x);
+            ok = true;
+          }
+        }
+        if (ok) break;
+        out.resize(first);
+        placed.truncate(first);
+      }
+    }
+  }
+  return out;
+}
+
+std::vector<ChainBlock> addChains(const CaseConfig& c, const Decomposition& d, const Box& box, Real fluidMass,
+                                  std::uint64_t firstId, ParticleStore& p) {
+  std::vector<ChainBlock> blocks;
+  if (c.polymers.empty()) return blocks;
+  const std::vector<Vec3> beads = placeChains(c);
+  std::vector<std::int64_t>& molecule = addMoleculeIds(p);
+  const BondFields bonds = addBondFields(p);
+  std::size_t k = 0;  // index in `beads`
+  std::int64_t chainId = 0;
+  for (std::size_t e = 0; e < c.polymers.size(); ++e) {
+    const PolymerConfig& pc = c.polymers[e];
+    const TypeId type = p.types.add(pc.type);
+    const ChainBlock block{firstId + k, static_cast<std::uint64_t>(pc.chains * pc.beads),
+                           pc.mass > 0 ? pc.mass : fluidMass};
+    for (long chain = 0; chain < pc.chains; ++chain, ++chainId)
+      for (long n = 0; n < pc.beads; ++n, ++k) {
+        Vec3 x = beads[k];
+        std::array<std::int32_t, 3> image{0, 0, 0};
+        for (int a = 0; a < c.dim; ++a) {
+          if (!box.periodic[a]) continue;
+          Real images = 0;
+          x[a] = box.wrap(a, x[a], images);
+          image[a] = static_cast<std::int32_t>(images);
+        }
+        if (d.ranks() > 1 && d.owner(x) != d.rank()) continue;
+        const std::uint64_t id = firstId + k;
+        p.addLocal(x, {}, block.mass, id, type);
+        const std::size_t i = p.nLocal() - 1;
+        for (int a = 0; a < 3; ++a) p.image[3 * i + a] = image[a];
+        molecule[i] = chainId;
+        // Slot 0: the bead before, slot 1: the bead after (-1 at the ends).
+        const std::array<bool, kBondSlots> has{n > 0, n + 1 < pc.beads};
+        const std::array<std::uint64_t, kBondSlots> partner{id - 1, id + 1};
+        for (int s = 0; s < kBondSlots; ++s) {
+          (*bonds.partner)[kBondSlots * i + s] = has[s] ? static_cast<std::int64_t>(partner[s]) : -1;
+          (*bonds.type)[kBondSlots * i + s] = has[s] ? static_cast<std::int32_t>(e) : -1;
+        }
+      }
+    blocks.push_back(block);
+  }
+  return blocks;
+}
+
+}  // namespace sdpd
