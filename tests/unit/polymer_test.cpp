@@ -17,6 +17,7 @@
 #include "sdpd/core/error.hpp"
 #include "sdpd/domain/box.hpp"
 #include "sdpd/interactions/bond_potential.hpp"
+#include "sdpd/io/vtk_writer.hpp"
 #include "sdpd/particles/structure_fields.hpp"
 #include "sdpd/polymers/bond_topology.hpp"
 #include "sdpd/polymers/chain_builder.hpp"
@@ -152,6 +153,28 @@ TEST(ChainBuilder, BeadsCarryTheirChainAndBonds) {
     EXPECT_EQ(partner[2 * i + 1], id % beads == beads - 1 ? -1 : static_cast<std::int64_t>(id + 1));
     EXPECT_NEAR(norm(unwrappedPosition(sim.box(), p, i) - walk[id]), 0.0, 1e-12);
   }
+}
+
+// ParaView snapshots draw the bonds as lines: every bond whose two beads are in the same periodic image
+// (the others would cross the box), and the beads carry their molecule.
+TEST(ChainOutput, SnapshotsDrawTheBondsAsLines) {
+  Simulation sim(parseCase(caseText(kKremerGrest), "kg.toml"));
+  for (int k = 0; k < 20; ++k) sim.step();
+  const ParticleStore& p = sim.particles();
+  const auto beads = static_cast<std::uint64_t>(sim.config().polymers[0].beads);
+  std::vector<std::size_t> index(p.nLocal());
+  for (std::size_t i = 0; i < p.nLocal(); ++i) index[p.id[i]] = i;
+  std::size_t drawn = 0, crossing = 0;
+  for (std::uint64_t id = 0; id + 1 < p.nLocal(); ++id) {
+    if (id % beads == beads - 1) continue;
+    const std::size_t i = index[id], j = index[id + 1];
+    const bool same = std::equal(p.image.begin() + 3 * i, p.image.begin() + 3 * i + 3, p.image.begin() + 3 * j);
+    (same ? drawn : crossing) += 1;
+  }
+  ASSERT_GT(drawn, 0u);
+  const std::string vtp = vtpText(p);
+  EXPECT_NE(vtp.find(fmt::format("NumberOfLines=\"{}\"", drawn)), std::string::npos) << crossing;
+  EXPECT_NE(vtp.find("Name=\"molecule\""), std::string::npos);
 }
 
 // The force of the bond pass equals a direct sum over the bonds at their minimum image (the WCA pair

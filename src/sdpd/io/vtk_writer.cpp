@@ -5,9 +5,12 @@
 #include <filesystem>
 #include <fstream>
 #include <regex>
+#include <unordered_map>
 
 #include "sdpd/io/atomic_file.hpp"
 #include "sdpd/particles/particle_store.hpp"
+#include "sdpd/particles/structure_fields.hpp"
+#include "sdpd/polymers/bond_topology.hpp"
 
 namespace sdpd {
 
@@ -25,6 +28,27 @@ void appendArray(std::string& out, const char* type, const char* name, int comps
   out += "        </DataArray>\n";
 }
 
+// The bonds drawn as lines, as pairs of local indices: each bond once (from the bead before it: slot 1
+// holds the bead after), where both beads are local here and have the same image counts (a bond that
+// crosses a periodic face would be drawn across the box; a bond to another rank's piece is left out).
+std::vector<std::array<std::size_t, 2>> bondLines(const ParticleStore& p) {
+  std::vector<std::array<std::size_t, 2>> lines;
+  const auto* partner = p.field<std::int64_t>(kBondPartnerField);
+  if (!partner) return lines;
+  std::unordered_map<std::uint64_t, std::size_t> local;
+  for (std::size_t i = 0; i < p.nLocal(); ++i)
+    if ((*partner)[kBondSlots * i] >= 0 || (*partner)[kBondSlots * i + 1] >= 0) local.emplace(p.id[i], i);
+  for (std::size_t i = 0; i < p.nLocal(); ++i) {
+    const std::int64_t next = (*partner)[kBondSlots * i + 1];
+    if (next < 0) continue;
+    const auto j = local.find(static_cast<std::uint64_t>(next));
+    if (j == local.end()) continue;
+    if (std::equal(p.image.begin() + 3 * i, p.image.begin() + 3 * i + 3, p.image.begin() + 3 * j->second))
+      lines.push_back({i, j->second});
+  }
+  return lines;
+}
+
 }  // namespace
 
 // The point arrays of a snapshot: name, VTK type, components.
@@ -35,14 +59,19 @@ struct ArrayInfo {
 };
 constexpr ArrayInfo kPointData[] = {
     {"velocity", "Float64", 3}, {"density", "Float64", 1}, {"pressure", "Float64", 1},
-    {"type", "Int32", 1},       {"id", "Int64", 1},
+    {"type", "Int32", 1},       {"id", "Int64", 1},        {"molecule", "Int64", 1},
 };
+// The point arrays of p: all but "molecule" where p has no molecules.
+std::size_t pointArrays(bool molecules) { return molecules ? std::size(kPointData) : std::size(kPointData) - 1; }
 
 std::string vtpText(const ParticleStore& p) {
   const std::size_t n = p.nLocal();
+  const auto* molecule = p.field<std::int64_t>(kMoleculeField);
+  const std::vector<std::array<std::size_t, 2>> lines = bondLines(p);
   std::string out =
       "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"0.1\" byte_order=\"LittleEndian\">\n";
-  out += fmt::format("  <PolyData>\n    <Piece NumberOfPoints=\"{}\" NumberOfVerts=\"{}\">\n", n, n);
+  out += fmt::format("  <PolyData>\n    <Piece NumberOfPoints=\"{}\" NumberOfVerts=\"{}\" NumberOfLines=\"{}\">\n", n,
+                     n, lines.size());
   out += "      <Points>\n";
   appendArray(out, "Float64", "position", 3, n, [&](std::size_t i, int c) { return p.r[c][i]; });
   out += "      </Points>\n      <PointData Scalars=\"density\" Vectors=\"velocity\">\n";
@@ -52,22 +81,27 @@ std::string vtpText(const ParticleStore& p) {
   array(kPointData[2], [&](std::size_t i, int) { return p.pressure[i]; });
   array(kPointData[3], [&](std::size_t i, int) { return static_cast<int>(p.type[i]); });
   array(kPointData[4], [&](std::size_t i, int) { return p.id[i]; });
+  if (molecule) array(kPointData[5], [&](std::size_t i, int) { return (*molecule)[i]; });
   out += "      </PointData>\n      <Verts>\n";
   appendArray(out, "Int64", "connectivity", 1, n, [](std::size_t i, int) { return i; });
   appendArray(out, "Int64", "offsets", 1, n, [](std::size_t i, int) { return i + 1; });
-  out += "      </Verts>\n    </Piece>\n  </PolyData>\n</VTKFile>\n";
+  out += "      </Verts>\n      <Lines>\n";
+  appendArray(out, "Int64", "connectivity", 1, 2 * lines.size(),
+              [&](std::size_t k, int) { return lines[k / 2][k % 2]; });
+  appendArray(out, "Int64", "offsets", 1, lines.size(), [](std::size_t k, int) { return 2 * (k + 1); });
+  out += "      </Lines>\n    </Piece>\n  </PolyData>\n</VTKFile>\n";
   return out;
 }
 
-std::string pvtpText(const std::string& piecePrefix, int ranks) {
+std::string pvtpText(const std::string& piecePrefix, int ranks, bool molecules) {
   std::string out =
       "<?xml version=\"1.0\"?>\n<VTKFile type=\"PPolyData\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
       "  <PPolyData GhostLevel=\"0\">\n"
       "    <PPoints>\n      <PDataArray type=\"Float64\" Name=\"position\" NumberOfComponents=\"3\"/>\n"
       "    </PPoints>\n    <PPointData Scalars=\"density\" Vectors=\"velocity\">\n";
-  for (const ArrayInfo& a : kPointData)
-    out +=
-        fmt::format("      <PDataArray type=\"{}\" Name=\"{}\" NumberOfComponents=\"{}\"/>\n", a.type, a.name, a.comps);
+  for (std::size_t k = 0; k < pointArrays(molecules); ++k)
+    out += fmt::format("      <PDataArray type=\"{}\" Name=\"{}\" NumberOfComponents=\"{}\"/>\n", kPointData[k].type,
+                       kPointData[k].name, kPointData[k].comps);
   out += "    </PPointData>\n";
   for (int r = 0; r < ranks; ++r) out += fmt::format("    <Piece Source=\"{}_r{}.vtp\"/>\n", piecePrefix, r);
   out += "  </PPolyData>\n</VTKFile>\n";
@@ -89,7 +123,9 @@ void VtkSeriesWriter::write(const ParticleStore& p, long step, double time) {
     writeFileAtomically((dir / fmt::format("snapshots/{}_r{}.vtp", stem, comm_.rank())).string(), vtpText(p));
     comm_.barrier();  // every piece is in place before the root lists it
     file = fmt::format("snapshots/{}.pvtp", stem);
-    if (comm_.isRoot()) writeFileAtomically((dir / file).string(), pvtpText(stem, comm_.size()));
+    if (comm_.isRoot())
+      writeFileAtomically((dir / file).string(),
+                          pvtpText(stem, comm_.size(), p.field<std::int64_t>(kMoleculeField) != nullptr));
   } else {
     writeFileAtomically((dir / file).string(), vtpText(p));
   }

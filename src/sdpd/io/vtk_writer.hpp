@@ -1,6 +1,7 @@
 #pragma once
 // ParaView snapshots: one VTK XML PolyData file (.vtp) per snapshot with the particles as vertices and
-// their position, velocity, density, pressure, type and id; a .pvd collection lists them with their times.
+// their position, velocity, density, pressure, type, id (and molecule, in a case with chains), the bonds
+// of [[polymers]] chains as lines; a .pvd collection lists them with their times.
 // With several MPI ranks each rank writes the piece of its own particles (NAME_STEP_rR.vtp) and the root
 // a parallel PolyData file (NAME_STEP.pvtp) that lists the pieces: no rank holds the whole system.
 #include <string>
@@ -31,9 +32,11 @@ class VtkSeriesWriter {
   std::vector<std::pair<double, std::string>> entries_;
 };
 
-// The .vtp text of the local particles.
+// The .vtp text of the local particles, with the bonds whose two beads are local and in the same
+// periodic image as lines (a piece under MPI leaves out the bonds to other ranks' pieces).
 std::string vtpText(const ParticleStore& p);
-// The .pvtp text of the pieces `NAME_STEP_r0.vtp` ... for `ranks` ranks.
-std::string pvtpText(const std::string& piecePrefix, int ranks);
+// The .pvtp text of the pieces `NAME_STEP_r0.vtp` ... for `ranks` ranks (`molecules`: the pieces have the
+// molecule array).
+std::string pvtpText(const std::string& piecePrefix, int ranks, bool molecules);
 
 }  // namespace sdpd
