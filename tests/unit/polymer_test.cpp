@@ -218,6 +218,32 @@ TEST(BondPass, MatchesADirectSumOverTheBonds) {
   }
 }
 
+// An isolated Kremer-Grest chain without thermostat (FENE + WCA, no Langevin, no DPD force) conserves
+// E_kin + U up to an error of order dt^2: halving dt quarters the largest deviation over the same time.
+TEST(BondPass, IsolatedChainConservesEnergyToSecondOrder) {
+  auto deviation = [](Real dt) {
+    Simulation sim(parseCase(caseText(kKremerGrest), "kg.toml",
+                             {"polymers.0.chains=1", "polymers.0.beads=16", fmt::format("time.dt={}", dt),
+                              "interactions=[{type='lj',pairs=[['bead','bead']],cutoff=1.122462048309373}]"}));
+    auto energy = [&sim] {
+      const ThermoSample t = sim.thermo();
+      return t.kineticEnergy + t.potentialEnergy;
+    };
+    const Real e0 = energy();
+    Real worst = 0;
+    for (long k = 0; k < std::lround(0.5 / dt); ++k) {
+      sim.step();
+      worst = std::max(worst, std::abs(energy() - e0));
+    }
+    return worst / 16;
+  };
+  const Real d1 = deviation(0.004), d2 = deviation(0.002), d3 = deviation(0.001);
+  fmt::print("max |E - E0| / N over t = 0.5: dt 0.004: {:.3e}, 0.002: {:.3e}, 0.001: {:.3e}\n", d1, d2, d3);
+  EXPECT_LT(d1, 0.01);  // 1 % of k_BT per bead at dt = 0.004
+  EXPECT_NEAR(d1 / d2, 4, 0.6);
+  EXPECT_NEAR(d2 / d3, 4, 0.6);
+}
+
 // A bond that reaches max_length stops the run with a message that names the bond, the step and what
 // to change.
 TEST(BondPass, StretchedBondIsAPhysicsError) {
@@ -257,6 +283,7 @@ TEST(PolymerCase, KeysErrorsAndRoundTrip) {
   EXPECT_NE(errorOf({"polymers.0.rest_length=1.0"}).find("only with bond = \"harmonic\""), std::string::npos);
   EXPECT_NE(errorOf({"polymers.0.step=1.5"}).find("< max_length"), std::string::npos);
   EXPECT_NE(errorOf({"polymers.0.beads=1"}).find("polymers[0].beads"), std::string::npos);
+  EXPECT_NE(errorOf({"polymers.0.max_length=5.5"}).find("half the shortest periodic box length"), std::string::npos);
   EXPECT_NE(errorOf({"interactions.0.pairs=[['bead','blob']]"}).find("bead"), std::string::npos);
   // Without chains, no polymer output and no bead type.
   EXPECT_NE(errorOf({"polymers=[]", "interactions=[]"}).find("[[polymers]]"), std::string::npos);

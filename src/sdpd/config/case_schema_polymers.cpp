@@ -2,6 +2,9 @@
 // between consecutive beads (interactions/bond_potential.hpp).
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <limits>
+
 #include "sdpd/config/case_schema.hpp"
 
 namespace sdpd::schema {
@@ -9,6 +12,13 @@ namespace {
 
 using CC = CaseConfig;
 using P = PolymerConfig;
+
+Real shortestPeriodicLength(const CC& c) {
+  Real l = std::numeric_limits<Real>::infinity();
+  for (int a = 0; a < c.dim; ++a)
+    if (c.periodic[static_cast<std::size_t>(a)]) l = std::min(l, c.box[a]);
+  return l;
+}
 
 // The bond keys that belong to the other style are refused; the initial bond length must be one that the
 // bond can have.
@@ -55,6 +65,13 @@ SectionPtr polymersSection() {
           key<P>("max_length", &P::maxLength, Number{})
               .def(1.5)
               .check(positive())
+              .check([](const Real& r, const P&, const CC& c) { return 2 * r <= shortestPeriodicLength(c); },
+                     [](const P&, const CC& c) {
+                       return fmt::format(
+                           "at most half the shortest periodic box length ({}): a bond must "
+                           "meet one image of its partner only",
+                           shortestPeriodicLength(c));
+                     })
               .unit("L")
               .doc("FENE: R0, the length a bond cannot reach; harmonic: the longest a bond may stretch. A bond "
                    "longer stops the run; the ghost layer is at least this wide"),
