@@ -10,6 +10,7 @@
 #include <string>
 
 #include "cases/case_text.hpp"
+#include "energy_drift.hpp"
 #include "sdpd/app/simulation.hpp"
 #include "sdpd/config/case_reader.hpp"
 #include "sdpd/config/interaction_kind.hpp"
@@ -174,17 +175,7 @@ TEST(LennardJonesEnergy, ConservedToSecondOrderInTheTimeStep) {
     std::vector<std::string> sets = kSmallBox;
     sets.push_back(fmt::format("time.dt={}", dt));
     Simulation sim(parseCase(smallFluid(), "lj_nve.toml", sets));
-    auto energy = [&sim] {
-      const ThermoSample t = sim.thermo();
-      return t.kineticEnergy + t.potentialEnergy;
-    };
-    const Real e0 = energy();
-    Real worst = 0;
-    for (long k = 0; k < std::lround(0.5 / dt); ++k) {
-      sim.step();
-      worst = std::max(worst, std::abs(energy() - e0));
-    }
-    return worst / static_cast<Real>(sim.particles().nLocal());
+    return maxEnergyDeviationPerParticle(sim, 0.5);
   };
   const Real d1 = deviation(0.004), d2 = deviation(0.002), d3 = deviation(0.001);
   fmt::print("max |E - E0| / N over t = 0.5: dt 0.004: {:.3e}, 0.002: {:.3e}, 0.001: {:.3e}\n", d1, d2, d3);

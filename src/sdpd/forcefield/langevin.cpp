@@ -6,6 +6,7 @@
 
 #include "sdpd/config/interaction_kind.hpp"
 #include "sdpd/config/registry.hpp"
+#include "sdpd/core/threads.hpp"
 #include "sdpd/particles/particle_store.hpp"
 
 namespace sdpd {
@@ -74,7 +75,7 @@ PairSums Langevin::compute(const ForceContext& c) {
   ParticleStore& p = c.particles;
   const PairNoise gen(seed_, static_cast<std::uint64_t>(c.step));
   const std::size_t n = p.nLocal();
-#pragma omp parallel for schedule(static) if (n >= 4096)
+#pragma omp parallel for schedule(static) if (n >= kMinParallelParticles)
   for (std::size_t i = 0; i < n; ++i) {
     if (!acts_[p.type[i]]) continue;
     const auto xi = gen.normals(p.id[i], p.id[i], 0);
