@@ -32,6 +32,11 @@ inline const std::vector<InteractionCase>& interactionCases() {
       {"bonds_and_langevin", "polymers/kremer_grest_3d.toml", {}, {"system.box=[20.0,20.0,20.0]", "polymers.0.chains=256"}},
       {"chains_in_sdpd_solvent", "polymers/sdpd_solvent_3d.toml", {"system.box=[8.0,8.0,8.0]"}, {"system.box=[16.0,16.0,16.0]"}},
       {"tethered_chains", "polymers/tethered_2d.toml", {}, {"system.box=[96.0,48.0]", "polymers.0.chains=16"}},
+      {"fluctuating_viscoelastic_sheared",
+       "viscoelastic/equilibrium_2d.toml",
+       {"system.box=[12.0,12.0]", "lees_edwards.shear_rate=0.05"},
+       {"system.box=[64.0,64.0]", "lees_edwards.shear_rate=0.05"}},
+      {"oldroyd_b_sheared", "viscoelastic/startup_shear_3d.toml", {"system.box=[8.0,8.0,8.0]"}, {"system.box=[16.0,16.0,16.0]"}},
   };
   return cases;
 }

@@ -16,6 +16,7 @@
 
 #include "cases/case_text.hpp"
 #include "energy_drift.hpp"
+#include "error_messages.hpp"
 #include "sdpd/analysis/chain_statistics.hpp"
 #include "sdpd/app/setup.hpp"
 #include "sdpd/app/simulation.hpp"
@@ -227,16 +228,6 @@ TEST(ChainBuilder, LatticePlacementKeys) {
   EXPECT_THROW(parseCase(text, "s.toml", {"polymers.0.max_length=0.9", "polymers.0.rest_length=0.5"}), ConfigError);
   const CaseConfig c = parseCase(text, "s.toml");
   EXPECT_EQ(parseCase(resolvedCaseToml(c), "resolved.toml").polymers, c.polymers);
-}
-
-// The message of the ConfigError that the case `text` with the overrides `sets` raises ("" if none).
-std::string configErrorOf(const std::string& text, const std::vector<std::string>& sets) {
-  try {
-    parseCase(text, "case.toml", sets);
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "";
 }
 
 // Tethered chains (tether_wall): the first bead of every chain is a particle of the named wall, half a
@@ -522,15 +513,10 @@ TEST(BondPass, StretchedBondIsAPhysicsError) {
   Simulation sim(parseCase(caseText(kKremerGrest), "kg.toml",
                            {"polymers.0.bond=harmonic", "polymers.0.rest_length=0.2", "polymers.0.max_length=1.0",
                             "polymers.0.step=0.99", "polymers.0.stiffness=0.01", "interactions=[]"}));
-  try {
-    for (int k = 0; k < 2000; ++k) sim.step();
-    FAIL() << "no error";
-  } catch (const PhysicsError& e) {
-    const std::string m = e.what();
-    EXPECT_NE(m.find("the bond between beads"), std::string::npos) << m;
-    EXPECT_NE(m.find("polymers[0].max_length = 1"), std::string::npos) << m;
-    EXPECT_NE(m.find("at step"), std::string::npos) << m;
-  }
+  const std::string m = physicsErrorWithin(sim, 2000);
+  EXPECT_NE(m.find("the bond between beads"), std::string::npos) << m;
+  EXPECT_NE(m.find("polymers[0].max_length = 1"), std::string::npos) << m;
+  EXPECT_NE(m.find("at step"), std::string::npos) << m;
 }
 
 std::string errorOf(const std::vector<std::string>& sets) {

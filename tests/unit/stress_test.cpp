@@ -150,7 +150,8 @@ std::array<Tensor3, kPairForceParts> pairSum(const Simulation& sim, const Pass& 
 }
 
 // The per-particle virials W_i (half of each pair to each local particle of it) sum to the pair sum, part
-// by part (periodic boxes: no wall factor to reproduce).
+// by part (periodic boxes: no wall factor to reproduce). These Newtonian fluids have no elastic part
+// (tests/unit/viscoelastic_test.cpp checks it): zero in both.
 TEST(PairVirial, PerParticleSumIsThePairSum) {
   for (const std::string& toml : {kSdpd3d, kDpd3d}) {
     Simulation sim(parseCase(toml, "stress.toml"));
@@ -162,6 +163,11 @@ TEST(PairVirial, PerParticleSumIsThePairSum) {
       Tensor3 sum{};
       for (std::size_t i = 0; i < w.particles(); ++i) sum += w.of(i, static_cast<ForcePart>(s));
       const Real scale = maxAbs(ref[s]);
+      if (static_cast<ForcePart>(s) == ForcePart::elastic) {
+        EXPECT_EQ(scale, 0);
+        EXPECT_EQ(maxAbs(sum), 0);
+        continue;
+      }
       ASSERT_GT(scale, 0) << "part " << s;
       for (std::size_t k = 0; k < 9; ++k)
         EXPECT_NEAR(sum[k], ref[s][k], 1e-11 * scale) << "part " << s << " component " << k;

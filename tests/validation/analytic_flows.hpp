@@ -106,6 +106,36 @@ inline double leesEdwardsOscillation(double y, double t, double gamma0, double o
   return u;
 }
 
+// Start-up plane Poiseuille flow of an Oldroyd-B fluid (Waters & King 1970), in the units of the walls
+// y~ = y/L, t~ = t eta0/(rho L^2), u~ = u/U0 (U0 = rho g L^2/(8 eta0), beta = eta_s/eta0, E = tau eta0/(rho L^2)),
+// from E u~_tt + u~_t = 8 + u~_yy + beta E u~_yyt with u~(0) = 0, u~_t(0) = 8:
+//   u~ = 4 y~ (1 - y~) - 32 sum_{N>=1} [sin(n y~)/n^3] e^{-a t~/(2E)} [cosh(b t~/(2E)) + (g/b) sinh(b t~/(2E))]
+// with n = (2N - 1) pi, a = 1 + beta E n^2, b = sqrt(a^2 - 4 E n^2), g = 1 + (beta - 2) E n^2; where
+// a^2 < 4 E n^2, cos and sin/|b| replace cosh and sinh/b. (The exponentials are combined so that none
+// overflows.) For large n the slow branch decays as e^{-t/(beta E)} whatever n, so the terms fall only as
+// n^-3: the sum stops where 32/n^3 < 1e-10, which leaves less than 3e-7 (sum over n > n_max of 32/n^3).
+inline double watersKing(double y, double t, double E, double beta) {
+  constexpr double pi = std::numbers::pi;
+  double u = 4 * y * (1 - y);
+  const double x = t / (2 * E);
+  for (int N = 1; N < 200000; ++N) {
+    const double n = (2 * N - 1) * pi, a = 1 + beta * E * n * n, g = 1 + (beta - 2) * E * n * n;
+    const double disc = a * a - 4 * E * n * n;
+    double shape;  // e^{-a x} [cosh(b x) + (g/b) sinh(b x)]
+    if (disc >= 0) {
+      const double b = std::sqrt(disc), up = std::exp((b - a) * x), down = std::exp(-(a + b) * x);
+      shape = 0.5 * (up + down) + (b > 0 ? 0.5 * g / b * (up - down) : g * x * std::exp(-a * x));
+    } else {
+      const double b = std::sqrt(-disc);
+      shape = std::exp(-a * x) * (std::cos(b * x) + g / b * std::sin(b * x));
+    }
+    const double term = 32 / (n * n * n) * shape;
+    u -= term * std::sin(n * y);
+    if (32 / (n * n * n) < 1e-10) break;
+  }
+  return u;
+}
+
 // 2D Taylor-Green vortex in a periodic box of side L, k = 2 pi/L (Taylor & Green 1937):
 //   u = -U cos(kx) sin(ky) e^{-2 nu k^2 t},  v = U sin(kx) cos(ky) e^{-2 nu k^2 t},
 // so the kinetic energy decays as exp(-4 nu k^2 t); this returns that rate 4 nu k^2.

@@ -24,6 +24,7 @@
 
 #include "analytic_flows.hpp"
 #include "cases/case_text.hpp"
+#include "harmonic_fit.hpp"
 #include "profile_comparison.hpp"
 #include "sdpd/app/simulation.hpp"
 #include "sdpd/config/case_reader.hpp"
@@ -155,28 +156,6 @@ constexpr double kFitFrom = 3 * kPeriod;  // the transient has decayed to exp(-4
 constexpr int kFitPeriods = 2;
 constexpr double kAmplitudeTolerance = 0.01, kPhaseTolerance = 0.01;  // relative; radians
 
-// Least-squares fit u(t) = a cos(omega t) + b sin(omega t): amplitude sqrt(a^2 + b^2), phase atan2(-b, a)
-// (u = A cos(omega t + phase)).
-class HarmonicFit {
- public:
-  void add(double t, double u) {
-    const double c = std::cos(kOmega * t), s = std::sin(kOmega * t);
-    cc_ += c * c;
-    ss_ += s * s;
-    cs_ += c * s;
-    uc_ += u * c;
-    us_ += u * s;
-  }
-  double amplitude() const { return std::hypot(a(), b()); }
-  double phase() const { return std::atan2(-b(), a()); }
-
- private:
-  double det() const { return cc_ * ss_ - cs_ * cs_; }
-  double a() const { return (uc_ * ss_ - us_ * cs_) / det(); }
-  double b() const { return (us_ * cc_ - uc_ * cs_) / det(); }
-  double cc_ = 0, ss_ = 0, cs_ = 0, uc_ = 0, us_ = 0;
-};
-
 TEST(LeesEdwardsOscillatory2D, QuinticMatchesPeriodicSolution) {
   // The closed form of the periodic solution is its Fourier series summed (both derived in the notes).
   for (const double y : {0.02, 0.3, 0.77})
@@ -207,7 +186,7 @@ TEST(LeesEdwardsOscillatory2D, QuinticMatchesPeriodicSolution) {
     profiles.push_back(now.curve(fmt::format("t / T = {}", t / kPeriod)));
   }
   const std::vector<int> bins{0, c.across / 4};  // next to the sliding face y = 0, and y = L/4
-  std::vector<HarmonicFit> simulated(bins.size()), reference(bins.size());
+  std::vector<HarmonicFit> simulated(bins.size(), HarmonicFit(kOmega)), reference(bins.size(), HarmonicFit(kOmega));
   advanceTo(sim, kFitFrom, [] {});
   advanceTo(sim, kFitFrom + kFitPeriods * kPeriod, [&] {
     ProfileComparison now(c.across, kHeight);

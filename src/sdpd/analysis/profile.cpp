@@ -59,7 +59,7 @@ StressTensor Profile::meanStress(int bin) const {
 std::string Profile::csv() const {
   std::string out = "position,count,density,sph_density,vx,vy,vz,kT";
   for (const char* c : {"xx", "xy", "xz", "yx", "yy", "yz", "zx", "zy", "zz"}) out += fmt::format(",sigma_{}", c);
-  out += ",sigma_xy_kinetic,sigma_xy_conservative,sigma_xy_dissipative,sigma_xy_random,sigma_xy_bond,pressure,N1,N2\n";
+  out += ",sigma_xy_kinetic,sigma_xy_conservative,sigma_xy_dissipative,sigma_xy_random,sigma_xy_elastic,sigma_xy_bond,pressure,N1,N2\n";
   const Real s = sums_.samples > 0 ? static_cast<Real>(sums_.samples) : 1;
   for (int k = 0; k < bins(); ++k) {
     const Real count = sums_.count[k], mass = sums_.mass[k];

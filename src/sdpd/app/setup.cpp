@@ -8,6 +8,7 @@
 #include "sdpd/core/pair_noise.hpp"
 #include "sdpd/particles/lattice.hpp"
 #include "sdpd/polymers/chain_builder.hpp"
+#include "sdpd/viscoelastic/conformation_parts.hpp"
 
 namespace sdpd {
 namespace {
@@ -186,6 +187,7 @@ InitialState buildInitialState(const CaseConfig& c, const Decomposition& d) {
     // The streaming profile u_x = gamma_dot(0) (y - y_mid) on top (as LAMMPS's velocity ramp).
     for (std::size_t i = 0; i < p.nLocal(); ++i) p.v[0][i] += streamingVelocity(s.box, p.position(i)).x;
   }
+  addConformationFields(p, c);
   return s;
 }
 

@@ -16,6 +16,7 @@
 #include "sdpd/observers/profile_observer.hpp"
 #include "sdpd/observers/registry.hpp"
 #include "sdpd/parallel/migration.hpp"
+#include "sdpd/viscoelastic/conformation_parts.hpp"
 
 namespace sdpd {
 
@@ -24,6 +25,7 @@ Simulation::Simulation(const CaseConfig& c, Communicator comm)
       forceField_(makeForceField(c, summary_.dt)),
       system_(c, comm, forceField_.reach(), forceField_.cutoff(), summary_.dt),
       integrator_(c.lambda, c.reorderEvery) {
+  addConformationHooks(integrator_, c);
   addObservers(observers_, c, summary_.dt);
   forceField_.initialize(system_);
   forceField_.compute(system_, observers_.needsStress(system_.step));

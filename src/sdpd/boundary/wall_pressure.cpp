@@ -1,6 +1,7 @@
 #include "sdpd/boundary/wall_pressure.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "sdpd/neighbour/cell_list.hpp"
@@ -9,21 +10,24 @@
 namespace sdpd {
 namespace {
 
-// The fluid-side sums of a wall particle: sum W, sum P W, sum d W and sum rho r_wf W.
+// The fluid-side sums of a wall particle: sum W, sum P W, sum d W, sum rho r_wf W and sum q W of a field.
 struct WallSums {
   Real w = 0, pw = 0, dw = 0;
   Vec3 rhoRw;
-  void add(Real wk, Real pf, Real df, Real rhof, const Vec3& rwf) {
+  std::array<Real, kMaxWallFieldComponents> qw{};
+  void add(Real wk, Real pf, Real df, Real rhof, const Vec3& rwf, const Real* q, int comps) {
     w += wk;
     pw += pf * wk;
     dw += df * wk;
     rhoRw += rwf * (rhof * wk);
+    for (int k = 0; k < comps; ++k) qw[static_cast<std::size_t>(k)] += q[k] * wk;
   }
   void add(const WallSums& o) {
     w += o.w;
     pw += o.pw;
     dw += o.dw;
     rhoRw += o.rhoRw;
+    for (std::size_t k = 0; k < qw.size(); ++k) qw[k] += o.qw[k];
   }
 };
 
@@ -45,6 +49,7 @@ struct WallSumsVisitor {
   Real cutoff;
   Real reach;      // cutoff + how far the wall particles reach onto the fluid side of their planes
   WallSums* sums;  // per local particle
+  WallField field;
 
   // How far particle i lies on the fluid side of plane w (negative beyond it).
   Real inside(const WallPlane& w, std::uint32_t i) const { return (p.r[w.axis][i] - w.position) * w.normalSign; }
@@ -62,21 +67,24 @@ struct WallSumsVisitor {
       const Real w = kernel.w(std::sqrt(b.r2[k]));
       const Vec3 rij{b.dx[k], b.dy[k], b.dz[k]};
       if (acc.wall)
-        acc.sums.add(w, p.pressure[j], p.numberDensity[j], p.density(j), rij);
+        acc.sums.add(w, p.pressure[j], p.numberDensity[j], p.density(j), rij, valuesOf(j), field.components);
       else if (j < p.nLocal())
-        sums[j].add(w, p.pressure[i], p.numberDensity[i], p.density(i), Vec3{} - rij);
+        sums[j].add(w, p.pressure[i], p.numberDensity[i], p.density(i), Vec3{} - rij, valuesOf(i), field.components);
     }
   }
   Real end(std::uint32_t i, const Accumulator& acc) const {
     if (acc.wall) sums[i].add(acc.sums);
     return 0;
   }
+  const Real* valuesOf(std::uint32_t f) const {
+    return field.values ? field.values->data() + static_cast<std::size_t>(field.components) * f : nullptr;
+  }
 };
 
 }  // namespace
 
 void extrapolateWallPressure(const Kernel& kernel, const std::vector<WallPlane>& walls, const Vec3& bodyAcceleration,
-                             Real cutoff, const CellList& cells, ParticleStore& p) {
+                             Real cutoff, const CellList& cells, ParticleStore& p, WallField field) {
   std::vector<WallSums> sums(p.nLocal());
   // A wall particle on the fluid side of its plane (the first bead of a tethered chain) has fluid neighbours
   // up to a cutoff beyond it: the fluid particles that far from the planes visit their pairs too.
@@ -88,7 +96,7 @@ void extrapolateWallPressure(const Kernel& kernel, const std::vector<WallPlane>&
     }
   std::visit(
       [&](const auto& k) {
-        cells.visitPairs(WallSumsVisitor<std::decay_t<decltype(k)>>{k, p, walls, cutoff, reach, sums.data()});
+        cells.visitPairs(WallSumsVisitor<std::decay_t<decltype(k)>>{k, p, walls, cutoff, reach, sums.data(), field});
       },
       kernel);
   for (std::size_t i = 0; i < p.nLocal(); ++i) {
@@ -96,6 +104,9 @@ void extrapolateWallPressure(const Kernel& kernel, const std::vector<WallPlane>&
     if (!p.isWall(i) || s.w <= 0) continue;
     p.pressure[i] = (s.pw + dot(bodyAcceleration, s.rhoRw)) / s.w;
     p.numberDensity[i] = s.dw / s.w;
+    for (int k = 0; k < field.components; ++k)
+      (*field.values)[static_cast<std::size_t>(field.components) * i + static_cast<std::size_t>(k)] =
+          s.qw[static_cast<std::size_t>(k)] / s.w;
   }
 }
 

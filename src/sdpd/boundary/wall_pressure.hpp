@@ -11,6 +11,9 @@
 // van der Waals EOS does not have uniquely; it enters 1/d_w of the pressure, viscous and random
 // terms, so the fluctuation-dissipation balance of each pair is kept. Wall particles with no fluid
 // within r_c keep their summation density and its pressure (they interact with no fluid).
+// A per-particle field of the fluid can be extrapolated alike, q_w = sum_f q_f W_wf / sum_f W_wf: the
+// conformation tensor of a viscoelastic fluid, so that the wall pushes back with the elastic stress the
+// fluid has next to it as it does with the pressure (viscoelastic/conformation_parts.hpp).
 #include <vector>
 
 #include "sdpd/core/vec3.hpp"
@@ -22,9 +25,16 @@ namespace sdpd {
 class CellList;
 class ParticleStore;
 
-// Overwrites number density and pressure of the local wall particles near the fluid. Needs the
-// number density and pressure of the fluid particles, ghosts included.
+// A field of `components` (at most kMaxWallFieldComponents) values per particle, interleaved.
+inline constexpr int kMaxWallFieldComponents = 6;
+struct WallField {
+  std::vector<Real>* values = nullptr;  // none: nullptr
+  int components = 0;
+};
+
+// Overwrites number density and pressure (and the values of `field`) of the local wall particles near the
+// fluid. Needs the number density, pressure (and `field`) of the fluid particles, ghosts included.
 void extrapolateWallPressure(const Kernel& kernel, const std::vector<WallPlane>& walls, const Vec3& bodyAcceleration,
-                             Real cutoff, const CellList& cells, ParticleStore& p);
+                             Real cutoff, const CellList& cells, ParticleStore& p, WallField field = {});
 
 }  // namespace sdpd

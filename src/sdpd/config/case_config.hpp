@@ -116,6 +116,18 @@ struct PolymerConfig {
   bool operator==(const PolymerConfig&) const = default;
 };
 
+// [viscoelastic]: every fluid particle carries the conformation tensor c of its Hookean dumbbells
+// (viscoelastic/conformation.hpp): Oldroyd-B by SPH, or its fluctuating form with N_p dumbbells per particle.
+struct ViscoelasticConfig {
+  bool enabled{};
+  ViscoelasticModel model{};
+  Real relaxationTime{};     // tau (lambda)
+  Real polymerViscosity{};   // eta_p = G tau
+  GradientForm gradient{};   // the velocity gradient kappa_i: moment-corrected or plain
+  std::array<Real, 6> initialConformation{};  // xx, yy, zz, xy, xz, yz
+  bool operator==(const ViscoelasticConfig&) const = default;
+};
+
 // The parameters of one [[interactions]] entry, of the struct its kind declares
 // (config/interaction_kind.hpp).
 class InteractionParams {
@@ -173,6 +185,8 @@ struct CaseConfig {
   LeesEdwardsConfig leesEdwards;
   // [[polymers]]
   std::vector<PolymerConfig> polymers;
+  // [viscoelastic]
+  ViscoelasticConfig viscoelastic;
   // [[interactions]]
   std::vector<InteractionConfig> interactions;
   // [output]

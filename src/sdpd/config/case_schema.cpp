@@ -8,7 +8,7 @@ const Table<CaseConfig>& caseSchema() {
   static const Table<CaseConfig> root = [] {
     Table<CaseConfig> t("", [](auto& c) -> auto& { return c; }, {});
     for (SectionPtr s :
-         {modelSection(), systemSection(), latticeSection(), polymersSection(), fluidSection(), dpdSection(), kernelSection(),
+         {modelSection(), systemSection(), latticeSection(), polymersSection(), fluidSection(), dpdSection(), kernelSection(), viscoelasticSection(),
           neighbourSection(), initialSection(), timeSection(), bodyForceSection(), wallsSection(), leesEdwardsSection(),
           interactionsSection(), outputSection(), provenanceSection()})
       t.child(std::move(s));

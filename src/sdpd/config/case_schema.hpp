@@ -32,6 +32,8 @@ SectionPtr outputSection();
 SectionPtr provenanceSection();
 // case_schema_polymers.cpp
 SectionPtr polymersSection();
+// case_schema_viscoelastic.cpp
+SectionPtr viscoelasticSection();
 // case_schema_interactions.cpp
 SectionPtr interactionsSection();
 

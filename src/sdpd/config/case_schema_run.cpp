@@ -82,9 +82,9 @@ SectionPtr profileSection() {
       "Columns of `profile.csv`: bin centre, particle count, mass density, mean SPH density, vx, vy, vz, "
       "kinetic\ntemperature, then the stress tensor of the bin (docs/physics_notes.md, \"Stress tensor\"): "
       "`sigma_xx`,\n`sigma_xy`, ..., `sigma_zz` (sigma_ab: the a component of the traction on a surface of "
-      "normal b), the five\nparts of sigma_xy (`sigma_xy_kinetic`, `sigma_xy_conservative` (SDPD: "
-      "pressure; Lennard-Jones), `sigma_xy_dissipative`,\n`sigma_xy_random`, `sigma_xy_bond`: the bonds of "
-      "chains, the polymer stress), `pressure` = −tr(sigma)/D, `N1` = sigma_xx − "
+      "normal b), the six\nparts of sigma_xy (`sigma_xy_kinetic`, `sigma_xy_conservative` (SDPD: "
+      "pressure; Lennard-Jones), `sigma_xy_dissipative`,\n`sigma_xy_random`, `sigma_xy_elastic` (the conformation "
+      "stress of [viscoelastic]), `sigma_xy_bond`: the bonds of chains, the polymer stress), `pressure` = −tr(sigma)/D, `N1` = sigma_xx − "
       "sigma_yy, `N2` = sigma_yy − sigma_zz (0 in 2D). The\nbin's stress is its particles' kinetic part m "
       "(v − u)(v − u) (u: the centre-of-mass velocity of the\nfluid) and pair virials W_i, over the bin "
       "volume; the steps that sample the profile compute the pair\nvirials (the force pass then takes about "
@@ -389,7 +389,8 @@ SectionPtr outputSection() {
        steps<CC>("snapshot_every", &CC::snapshotEvery, 0, 0)
            .unit("steps")
            .doc("write a VTK snapshot (`snapshots/particles_*.vtp`, listed in `particles.pvd` for ParaView) every N "
-                "steps; `0`: none"),
+                "steps; `0`: none. Point arrays: velocity, density, pressure, type, id, and `molecule` with [[polymers]], "
+                "`conformation` with [viscoelastic] (a symmetric tensor in ParaView's order xx, yy, zz, xy, yz, xz)"),
        key<CC>("progress", &CC::progress, Tristate{})
            .def([](const CC&) { return -1; }, "on when stderr is a terminal")
            .doc("progress line (steps/s, ETA) on stderr"),
@@ -409,8 +410,15 @@ SectionPtr outputSection() {
                     return std::string("must include \"position\" (the points of the XDMF description)");
                   },
                   "distinct names from that list, `\"position\"` among them")
+           .check([](const std::vector<std::string>& f, const CC&,
+                     const CC& c) { return c.viscoelastic.enabled || std::find(f.begin(), f.end(), "conformation") == f.end(); },
+                  [](const CC&, const CC&) {
+                    return std::string("has \"conformation\", which only a case with [viscoelastic] has");
+                  },
+                  "`\"conformation\"` only with [viscoelastic]")
            .doc("the per-particle fields of the trajectory: `\"position\"`, `\"velocity\"`, `\"force\"`, "
-                "`\"density\"` (mass density m d_i), `\"pressure\"` (one frame per output step), `\"mass\"`, "
+                "`\"density\"` (mass density m d_i), `\"pressure\"`, `\"conformation\"` ([viscoelastic]: c as xx, yy, zz, "
+                "xy, xz, yz) (one frame per output step), `\"mass\"`, "
                 "`\"id\"`, `\"type\"` (written once; `type` is the H5MD `species`: 0 fluid, 1 wall, then the bead types of [[polymers]] in order)")});
   t->child(profileSection()).child(greenKuboSection()).child(polymerOutputSection());
   t->doc = SectionDoc{"", "",

@@ -19,6 +19,8 @@ enum class VelocityInit { Zero, Uniform, TaylorGreen, MaxwellBoltzmann };
 enum class LatticeType { Square, Hexagonal, Cubic };
 enum class BondStyle { Fene, Harmonic };
 enum class ChainPlacement { RandomWalk, Lattice, File };
+enum class ViscoelasticModel { OldroydB, Fluctuating };
+enum class GradientForm { Corrected, Plain };
 
 template <class E>
 struct EnumNames;
@@ -71,6 +73,16 @@ struct EnumNames<ChainPlacement> {
   static constexpr NameTable<ChainPlacement, 3> values{{{ChainPlacement::RandomWalk, "random_walk"},
                                                         {ChainPlacement::Lattice, "lattice"},
                                                         {ChainPlacement::File, "file"}}};
+};
+template <>
+struct EnumNames<ViscoelasticModel> {
+  static constexpr NameTable<ViscoelasticModel, 2> values{
+      {{ViscoelasticModel::OldroydB, "oldroyd_b"}, {ViscoelasticModel::Fluctuating, "fluctuating"}}};
+};
+template <>
+struct EnumNames<GradientForm> {
+  static constexpr NameTable<GradientForm, 2> values{
+      {{GradientForm::Corrected, "corrected"}, {GradientForm::Plain, "plain"}}};
 };
 
 template <class E>

@@ -50,6 +50,27 @@ std::string Vector::text(const Vec3& v) const {
   return v == Vec3{} ? "zeros" : fmt::format("`[{}, {}, {}]`", v.x, v.y, v.z);
 }
 
+// The components of a symmetric tensor that a case of dimension dim lists, as indices of xx, yy, zz, xy, xz, yz.
+static std::vector<std::size_t> listedComponents(int dim) {
+  return dim == 3 ? std::vector<std::size_t>{0, 1, 2, 3, 4, 5} : std::vector<std::size_t>{0, 1, 3};
+}
+SymmetricTensor::Value SymmetricTensor::read(const At& at, const CaseConfig& c) const {
+  const std::vector<std::size_t> listed = listedComponents(c.dim);
+  readArray(at, static_cast<int>(listed.size()), "numbers");
+  Value out{1, 1, 1, 0, 0, 0};
+  for (std::size_t k = 0; k < listed.size(); ++k) out[listed[k]] = readReal(at.element(k));
+  return out;
+}
+void SymmetricTensor::put(toml::table& t, std::string_view k, const Value& v, const CaseConfig& c) const {
+  toml::array a;
+  for (std::size_t q : listedComponents(c.dim)) a.push_back(v[q]);
+  t.insert(k, std::move(a));
+}
+std::string SymmetricTensor::text(const Value& v) const {
+  return v == Value{1, 1, 1, 0, 0, 0} ? "the identity"
+                                      : fmt::format("`[{}, {}, {}, {}, {}, {}]`", v[0], v[1], v[2], v[3], v[4], v[5]);
+}
+
 Flags::Value Flags::read(const At& at, const CaseConfig& c) const {
   readArray(at, c.dim, "booleans");
   Value out{false, false, false};

@@ -106,6 +106,16 @@ struct Vector {
   std::string allowed() const { return each ? "D numbers " + each->doc : "D numbers"; }
 };
 
+// A symmetric tensor: [xx, yy, zz, xy, xz, yz] in 3D, [xx, yy, xy] in 2D (zz = 1, xz = yz = 0: the z axis
+// of a conformation tensor in 2D); held as xx, yy, zz, xy, xz, yz.
+struct SymmetricTensor {
+  using Value = std::array<Real, 6>;
+  Value read(const At& at, const CaseConfig& c) const;
+  void put(toml::table& t, std::string_view k, const Value& v, const CaseConfig& c) const;
+  std::string text(const Value& v) const;
+  std::string allowed() const { return "[xx, yy, zz, xy, xz, yz] (3D) or [xx, yy, xy] (2D)"; }
+};
+
 struct Flags {
   using Value = std::array<bool, 3>;
   Value read(const At& at, const CaseConfig& c) const;

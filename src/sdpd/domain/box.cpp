@@ -71,8 +71,7 @@ std::string escapeMessage(const Box& box, const ParticleStore& p, std::size_t i,
 
 void slideImage(const Box& box, std::size_t g, Real side, ParticleStore& p) {
   p.r[0][g] = box.wrap(0, p.r[0][g] + side * box.sliding.offset);
-  p.v[0][g] += side * box.sliding.velocity;
-  p.ghostShearVelocity[g] += side * box.sliding.velocity;
+  p.slideVelocity(g, side * box.sliding.velocity);
 }
 
 void wrapParticles(const Box& box, ParticleStore& p) {

@@ -73,8 +73,8 @@ void buildPeriodicGhosts(const Box& box, Real width, ParticleStore& p);
 void appendPeriodicImages(const Box& box, int a, Real width, ParticleStore& p);
 
 // Puts ghost g, an image across the upper (side = +1) or lower (side = -1) y face of a sheared box,
-// in place: x displaced by side * offset (wrapped into the box), v_x and the ghost's shear velocity
-// (which ParticleStore::refreshGhosts adds to the source's v_x) by side * velocity.
+// in place: x displaced by side * offset (wrapped into the box), v_x (and the named velocity fields) and
+// the ghost's shear velocity (which ParticleStore::refreshGhosts adds to the source's v_x) by side * velocity.
 void slideImage(const Box& box, std::size_t g, Real side, ParticleStore& p);
 
 // The order in which the axes are imaged and wrapped: x, y, z, or with sliding images y, x, z, so

@@ -6,6 +6,7 @@
 #include <algorithm>
 
 #include "sdpd/engine/system.hpp"
+#include "sdpd/forcefield/interaction.hpp"
 
 namespace sdpd {
 namespace {
@@ -35,11 +36,11 @@ std::string timingTable(const System& s) {
     out += fmt::format("{:<14} {:>10.3f} {:>6.1f}% {:>10.3f} {:>9.2f}\n", timer.names()[k], mean[k],
                        total > 0 ? 100.0 * mean[k] / total : 0.0, slowest[k], mean[k] > 0 ? slowest[k] / mean[k] : 1.0);
   out += fmt::format("{:<14} {:>10.3f}   (mean over {} ranks)\n", "total", total, comm.size());
-  // Load imbalance: max/mean over ranks of the pair work (density and force passes) and of the particles.
+  // Load imbalance: max/mean over ranks of the pair work (the stages of the force field) and of the particles.
   double work = 0;
   for (std::size_t k = 0; k < mean.size(); ++k)
-    if (timer.names()[k] == "density" || timer.names()[k] == "wall_pressure" || timer.names()[k] == "forces")
-      work += timer.seconds()[k];
+    for (Stage stage : kStages)
+      if (timer.names()[k] == phaseName(stage)) work += timer.seconds()[k];
   const double n = static_cast<double>(s.particles.nLocal());
   const double meanWork = comm.sum(work) / ranks, maxWork = comm.max(work);
   const double meanN = comm.sum(n) / ranks, maxN = comm.max(n);

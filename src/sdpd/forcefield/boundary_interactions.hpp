@@ -7,7 +7,8 @@
 namespace sdpd {
 
 // Number density and pressure of the wall particles near the fluid, extrapolated from the fluid
-// (Adami, Hu & Adams, J Comput Phys 231, 7057 (2012)); SDPD with walls.
+// (Adami, Hu & Adams, J Comput Phys 231, 7057 (2012)); SDPD with walls. In a viscoelastic fluid also
+// the conformation tensor, whose elastic stress the wall particles then carry.
 class WallPressure final : public Interaction {
  public:
   static constexpr const char* kName = "wall_pressure";
@@ -15,8 +16,8 @@ class WallPressure final : public Interaction {
   explicit WallPressure(const InteractionSetup& s);
   std::string_view name() const override { return kName; }
   Stage stage() const override { return Stage::WallPressure; }
-  std::vector<std::string> reads() const override { return {"mass", "number_density", "pressure"}; }
-  std::vector<std::string> writes() const override { return {"number_density", "pressure"}; }
+  std::vector<std::string> reads() const override;
+  std::vector<std::string> writes() const override;
   Real cutoff() const override { return cutoff_; }
   PairSums compute(const ForceContext& c) override;
 
@@ -24,6 +25,7 @@ class WallPressure final : public Interaction {
   Kernel kernel_;
   Vec3 bodyAcceleration_;
   Real cutoff_;
+  bool conformation_;  // a viscoelastic fluid: c is extrapolated too
 };
 
 // f_i += m_i g on every fluid particle, after the pair forces.

@@ -28,6 +28,8 @@ const char* phaseName(Stage s) {
       return "density";
     case Stage::WallPressure:
       return "wall_pressure";
+    case Stage::Elastic:
+      return "elastic_stress";
     case Stage::Force:
       return "forces";
   }

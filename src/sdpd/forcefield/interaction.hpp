@@ -36,9 +36,10 @@ struct CaseConfig;
 enum class Stage {
   Density,       // summation density and the equation of state ("density")
   WallPressure,  // wall particles take the pressure of the fluid next to them ("wall_pressure")
+  Elastic,       // the velocity gradient and the elastic stress of a viscoelastic fluid ("elastic_stress")
   Force,         // the forces ("forces")
 };
-inline constexpr Stage kStages[] = {Stage::Density, Stage::WallPressure, Stage::Force};
+inline constexpr Stage kStages[] = {Stage::Density, Stage::WallPressure, Stage::Elastic, Stage::Force};
 // The timing phase of a stage.
 const char* phaseName(Stage s);
 

@@ -44,7 +44,7 @@ struct LennardJonesFormula {
     }
     const PairResult r = lennardJones(rij, r2InScope, table[a.row + type[j]]);
     if constexpr (Split)
-      return {r.force, r.virial, r.energy, {r.force, {}, {}}};
+      return {r.force, r.virial, r.energy, {r.force, {}, {}, {}}};
     else
       return r;
   }

@@ -7,6 +7,7 @@
 #include "sdpd/forcefield/langevin.hpp"
 #include "sdpd/forcefield/lennard_jones.hpp"
 #include "sdpd/forcefield/sdpd_interactions.hpp"
+#include "sdpd/viscoelastic/conformation_parts.hpp"
 
 namespace sdpd {
 namespace {
@@ -22,7 +23,7 @@ std::unique_ptr<Interaction> make(const InteractionSetup& s) {
 // In list order within a stage: the body force is added after the pair forces of the model, then the
 // bonds, the [[interactions]] entries after them.
 constexpr Maker kKinds[] = {
-    make<SdpdDensity>, make<WallPressure>, make<SdpdForce>, make<DpdForce>, make<BodyForce>, make<Bonds>,
+    make<SdpdDensity>, make<WallPressure>, make<ElasticStress>, make<SdpdForce>, make<DpdForce>, make<BodyForce>, make<Bonds>,
 };
 
 }  // namespace

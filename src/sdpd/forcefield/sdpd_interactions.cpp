@@ -4,7 +4,6 @@
 #include "sdpd/config/registry.hpp"
 #include "sdpd/core/pair_noise.hpp"
 #include "sdpd/core/threads.hpp"
-#include "sdpd/interactions/sdpd_passes.hpp"
 #include "sdpd/particles/particle_store.hpp"
 
 namespace sdpd {
@@ -29,6 +28,7 @@ bool SdpdForce::usedBy(const CaseConfig& c) { return !c.isDpd(); }
 
 SdpdForce::SdpdForce(const InteractionSetup& s)
     : kernel_(registry::makeKernel(s.config.kernel, s.config.dim, s.config.cutoff)),
+      pressure_(s.config.viscoelastic.enabled ? SdpdPressure::tensor : SdpdPressure::scalar),
       seed_(s.config.seed),
       cutoff_(s.config.cutoff) {
   const CaseConfig& c = s.config;
@@ -36,9 +36,15 @@ SdpdForce::SdpdForce(const InteractionSetup& s)
   params_ = {c.dim, ab.a, ab.b, c.kT, s.dt, c.noiseVariates == NoiseVariates::Gaussian};
 }
 
+std::vector<std::string> SdpdForce::reads() const {
+  std::vector<std::string> r = {"v0", "v1", "v2", "number_density", "pressure"};
+  if (pressure_ == SdpdPressure::tensor) r.emplace_back(kPressureTensorField);
+  return r;
+}
+
 PairSums SdpdForce::compute(const ForceContext& c) {
   const PairNoise noise(seed_, static_cast<std::uint64_t>(c.step));
-  return {computeSdpdForces(kernel_, params_, noise, c.walls, c.cells, c.particles, c.pairVirials), 0};
+  return {computeSdpdForces(kernel_, params_, noise, c.walls, c.cells, c.particles, c.pairVirials, pressure_), 0};
 }
 
 }  // namespace sdpd

@@ -5,6 +5,7 @@
 #include "sdpd/forcefield/interaction.hpp"
 #include "sdpd/interactions/eos.hpp"
 #include "sdpd/interactions/sdpd_pair.hpp"
+#include "sdpd/interactions/sdpd_passes.hpp"
 #include "sdpd/kernels/kernel.hpp"
 
 namespace sdpd {
@@ -29,7 +30,8 @@ class SdpdDensity final : public Interaction {
 };
 
 // The SDPD pair forces: conservative (pressure), viscous and random, with Morris's no-slip factor for
-// fluid-wall pairs. 1/d and P/d^2 of the ghosts follow from their number density and pressure.
+// fluid-wall pairs. 1/d and P/d^2 of the ghosts follow from their number density and pressure (or, in a
+// viscoelastic fluid, the pressure tensor).
 class SdpdForce final : public Interaction {
  public:
   static constexpr const char* kName = "sdpd_force";
@@ -37,7 +39,7 @@ class SdpdForce final : public Interaction {
   explicit SdpdForce(const InteractionSetup& s);
   std::string_view name() const override { return kName; }
   Stage stage() const override { return Stage::Force; }
-  std::vector<std::string> reads() const override { return {"v0", "v1", "v2", "number_density", "pressure"}; }
+  std::vector<std::string> reads() const override;
   std::vector<std::string> writes() const override { return {"f0", "f1", "f2"}; }
   Real cutoff() const override { return cutoff_; }
   PairSums compute(const ForceContext& c) override;
@@ -45,6 +47,7 @@ class SdpdForce final : public Interaction {
  private:
   Kernel kernel_;
   SdpdPairParams params_;
+  SdpdPressure pressure_;  // tensor: a viscoelastic fluid's P 1 - tau_p (the elastic stress stage)
   std::uint64_t seed_;
   Real cutoff_;
 };

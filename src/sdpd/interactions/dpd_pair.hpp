@@ -82,7 +82,7 @@ struct DpdPair {
     // U = a r_c w^2/2, not from `conservative`: a second use of it would keep GCC from contracting
     // a w - friction into one fused multiply-add, and the forces would round otherwise than before.
     out.energy = halfCutoff * c.a * (w * w);
-    if constexpr (Split) out.parts = {rij * (conservative * invR), rij * (-friction * invR), rij * (random * invR)};
+    if constexpr (Split) out.parts = {rij * (conservative * invR), rij * (-friction * invR), rij * (random * invR), {}};
     return out;
   }
 

@@ -46,6 +46,9 @@ struct PartBatch {
   b.f[2][0][k] = q.random.x;
   b.f[2][1][k] = q.random.y;
   b.f[2][2][k] = q.random.z;
+  b.f[3][0][k] = q.elastic.x;
+  b.f[3][1][k] = q.elastic.y;
+  b.f[3][2][k] = q.elastic.z;
 }
 
 // W_i^{(s)}_ab += 1/2 f^{(s)}_a r_b for every pair (i, j = b.j[k]) of the batch and each pair part s, and the

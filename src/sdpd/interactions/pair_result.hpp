@@ -43,10 +43,11 @@ struct PairResult {
   Real energy = 0;  // U(r_ij), for a force with a pair potential (summed when the formula has kEnergy)
 };
 
-// The force on i split by its physical origin (SDPD: pressure, viscous, random; DPD: conservative,
-// dissipative, random), for the stress tensor (interactions/pair_virial.hpp).
+// The force on i split by its physical origin (SDPD: pressure, viscous, random, and the elastic stress of
+// a viscoelastic fluid; DPD: conservative, dissipative, random), for the stress tensor
+// (interactions/pair_virial.hpp).
 struct PairForceParts {
-  Vec3 conservative, dissipative, random;
+  Vec3 conservative, dissipative, random, elastic;
 };
 
 // A pair result with its force parts (the stress option of the force passes); the formulas compute the

@@ -1,7 +1,8 @@
 #pragma once
 // The per-particle pair virial tensors, split by force part, that a force pass fills when a step needs
 // the stress (analysis/stress.hpp turns them into the stress tensor):
-//   W_i^{(s)}_ab = 1/2 sum_j f^{(s)}_ij,a r_ij,b      s = conservative (SDPD: pressure), dissipative, random, bond
+//   W_i^{(s)}_ab = 1/2 sum_j f^{(s)}_ij,a r_ij,b      s = conservative (SDPD: pressure), dissipative, random,
+//                                                   elastic (a viscoelastic fluid's tau_p), bond
 // with f_ij the force on i from j and r_ij = r_i - r_j (a: force component, b: separation component).
 // A local-local pair gives half to each particle; a local-ghost pair gives half to the local one, and
 // its mirror pair (visited from the owner of the ghost's source) gives the other half to that owner.
@@ -18,11 +19,12 @@
 
 namespace sdpd {
 
-// The parts of the stress: the three of a pair force (pair passes split their force into these) and the
-// bonds of chains (forcefield/bonds.hpp), whose virial is the polymer stress of a solution.
-enum class ForcePart : int { conservative = 0, dissipative = 1, random = 2, bond = 3 };
-inline constexpr int kForceParts = 4;
-inline constexpr int kPairForceParts = 3;  // conservative, dissipative, random
+// The parts of the stress: the four of a pair force (pair passes split their force into these; elastic:
+// the conformation stress of a viscoelastic fluid) and the bonds of chains (forcefield/bonds.hpp), whose
+// virial is the polymer stress of a solution.
+enum class ForcePart : int { conservative = 0, dissipative = 1, random = 2, elastic = 3, bond = 4 };
+inline constexpr int kForceParts = 5;
+inline constexpr int kPairForceParts = 4;  // conservative, dissipative, random, elastic
 
 // A 3x3 tensor T_ab stored row-major: T[3 a + b].
 using Tensor3 = std::array<Real, 9>;
@@ -35,7 +37,7 @@ inline Real trace(const Tensor3& t) { return t[0] + t[4] + t[8]; }
 
 class PairVirial {
  public:
-  static constexpr std::size_t kPerParticle = kForceParts * 9;  // W_i^{(s)}_ab at [36 i + 9 s + 3 a + b]
+  static constexpr std::size_t kPerParticle = kForceParts * 9;  // W_i^{(s)}_ab at [45 i + 9 s + 3 a + b]
 
   // Zeroes the tensors of n local particles.
   void reset(std::size_t n) { w_.assign(n * kPerParticle, 0.0); }

@@ -82,7 +82,7 @@ struct SdpdPair {
     PairResultOf<Split> out;
     out.force = force;
     out.virial = dot(rij, force);
-    if constexpr (Split) out.parts = {pressure, Vec3{} - friction, random};
+    if constexpr (Split) out.parts = {pressure, Vec3{} - friction, random, {}};
     return out;
   }
 

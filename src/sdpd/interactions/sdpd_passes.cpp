@@ -6,6 +6,7 @@
 #include <string>
 #include <type_traits>
 
+#include "sdpd/boundary/no_slip.hpp"
 #include "sdpd/core/error.hpp"
 #include "sdpd/interactions/pair_driver.hpp"
 #include "sdpd/neighbour/cell_list.hpp"
@@ -35,16 +36,6 @@ struct NumberDensityFormula {
   }
 };
 
-// Morris factor beta = min(beta_max, 1 + d_w/d_f) for a fluid particle f and a wall particle w beyond the
-// wall plane (the extrapolation of the fluid's velocity through the plane to w); 1 for a particle of the
-// wall on the fluid side of its plane (the first bead of a tethered chain: a particle in the fluid that
-// moves with the wall).
-Real wallFactor(const WallPlane& wp, Real xf, Real xw) {
-  if ((xw - wp.position) * wp.normalSign > 0) return 1;
-  const Real df = std::abs(xf - wp.position), dw = std::abs(xw - wp.position);
-  return df > 0 ? std::min(wp.betaMax, 1 + dw / df) : wp.betaMax;
-}
-
 // P/d^2 of particle k from a field of P/d^2 per particle: one value (scalar P) or six (PressureTensor).
 template <class P>
 [[gnu::always_inline]] inline P pressureAt(const Real* pOverD2, std::size_t k) {
@@ -56,7 +47,8 @@ template <class P>
 
 // The SDPD pair force (sdpd_pair.hpp) as a pair formula. Without walls (Walls = false) every beta is 1
 // and the pair loop has no branch; with walls, fluid-wall pairs get Morris's factor and wall-wall pairs
-// no force. P: Real (scalar pressure) or PressureTensor.
+// no force. P: Real (scalar pressure) or PressureTensor; with a tensor Pi = P 1 - tau_p, the stress split
+// puts (P_i/d_i^2 + P_j/d_j^2) F r_ij into the conservative part and the rest into the elastic part.
 template <class K, bool Walls, class P>
 struct SdpdForceFormula {
   static constexpr bool kForce = true, kNoise = true;
@@ -74,16 +66,18 @@ struct SdpdForceFormula {
   const ParticleStore* p;  // types, wall indices and positions (walls only)
   const Real* invD;        // 1/d per particle (locals and ghosts)
   const Real* pOverD2;     // P/d^2 per particle, as pressureAt<P> reads it
+  const Real* scalarPOverD2;  // P/d^2 of the scalar pressure (the isotropic part of a tensor)
   const WallPlane* walls;
   const Real *vx, *vy, *vz;
   const std::uint64_t* id;
 
   SdpdForceFormula(const SdpdPair<K>& sdpd, const ParticleStore& store, const Real* inverseDensity,
-                   const Real* pressureOverD2, const WallPlane* wallPlanes)
+                   const Real* pressureOverD2, const Real* scalarPressureOverD2, const WallPlane* wallPlanes)
       : pair(sdpd),
         p(&store),
         invD(inverseDensity),
         pOverD2(pressureOverD2),
+        scalarPOverD2(scalarPressureOverD2),
         walls(wallPlanes),
         vx(store.v[0].data()),
         vy(store.v[1].data()),
@@ -100,13 +94,18 @@ struct SdpdForceFormula {
     const Vec3 vij = Vec3{a.v.x - vx[j], a.v.y - vy[j], a.v.z - vz[j]} * bt;
     PairResultOf<Split> res = pair.template eval<M, Split>(rij, r2, vij, a.invD, invD[j], a.pOverD2,
                                                            pressureAt<P>(pOverD2, j), a.id, id[j], bt);
+    if constexpr (Split && std::is_same_v<P, PressureTensor>) {
+      const Vec3 isotropic = pressureForce(rij, scalarPOverD2[a.i], scalarPOverD2[j], pair.kernel.f(std::sqrt(r2)));
+      res.parts.elastic = res.parts.conservative - isotropic;
+      res.parts.conservative = isotropic;
+    }
     if constexpr (Walls) {  // a wall-wall pair (beta = 0) adds nothing
       const bool keep = bt > 0;
       res.force = keep ? res.force : Vec3{};
       res.virial = keep ? res.virial : 0.0;
       if constexpr (Split) {
         const Real k = keep ? 1.0 : 0.0;
-        res.parts = {res.parts.conservative * k, res.parts.dissipative * k, res.parts.random * k};
+        res.parts = {res.parts.conservative * k, res.parts.dissipative * k, res.parts.random * k, res.parts.elastic * k};
       }
     }
     return res;
@@ -114,18 +113,12 @@ struct SdpdForceFormula {
 
  private:
   bool isWall(std::uint32_t k) const { return Walls && p->isWall(k); }
-  // beta of pair (i, j), 0 for a wall-wall pair.
+  // beta of pair (i, j) (boundary/no_slip.hpp), 0 for a wall-wall pair.
   [[gnu::always_inline]] Real beta(const Particle& a, std::uint32_t j) const {
-    if constexpr (!Walls) {
+    if constexpr (!Walls)
       return 1;
-    } else {
-      const bool wallJ = isWall(j);
-      if (a.wall && wallJ) return 0;
-      if (!a.wall && !wallJ) return 1;
-      const std::uint32_t w = a.wall ? a.i : j, fl = a.wall ? j : a.i;
-      const WallPlane& wp = walls[static_cast<std::size_t>(p->wall[w])];
-      return wallFactor(wp, p->r[wp.axis][fl], p->r[wp.axis][w]);
-    }
+    else
+      return PairWallFactor{p, walls}(a.i, a.wall, j);
   }
 };
 
@@ -145,27 +138,28 @@ const Real* pressureTensorField(ParticleStore& p) {
   return f->data();
 }
 
-// 1/d and P/d^2 (or Pi/d^2) of every particle, locals and ghosts, into scratch fields of the store, so
-// that their memory is reused every step; returns the P/d^2 field.
-Real* pressureOverD2(ParticleStore& p, SdpdPressure pressure, Real* invD) {
+// 1/d and P/d^2 of every particle, locals and ghosts, into scratch fields of the store, so that their
+// memory is reused every step; returns the P/d^2 field.
+Real* scalarPressureOverD2(ParticleStore& p, Real* invD) {
   const std::size_t n = p.size();
-  if (pressure == SdpdPressure::scalar) {
-    Real* out = scratchField(p, "sdpd_pressure_over_d2");
+  Real* out = scratchField(p, "sdpd_pressure_over_d2");
 #pragma omp parallel for schedule(static) if (n >= kMinParallelParticles)
-    for (std::size_t i = 0; i < n; ++i) {
-      invD[i] = 1 / p.numberDensity[i];
-      out[i] = p.pressure[i] * invD[i] * invD[i];
-    }
-    return out;
+  for (std::size_t i = 0; i < n; ++i) {
+    invD[i] = 1 / p.numberDensity[i];
+    out[i] = p.pressure[i] * invD[i] * invD[i];
   }
+  return out;
+}
+
+// Pi/d^2 of every particle likewise (invD as scalarPressureOverD2 left it).
+Real* tensorPressureOverD2(ParticleStore& p, const Real* invD) {
+  const std::size_t n = p.size();
   const Real* pi = pressureTensorField(p);
   Real* out = scratchField(p, "sdpd_pressure_tensor_over_d2", PressureTensor::kComponents);
   constexpr std::size_t c = PressureTensor::kComponents;
 #pragma omp parallel for schedule(static) if (n >= kMinParallelParticles)
-  for (std::size_t i = 0; i < n; ++i) {
-    invD[i] = 1 / p.numberDensity[i];
+  for (std::size_t i = 0; i < n; ++i)
     for (std::size_t q = 0; q < c; ++q) out[c * i + q] = pi[c * i + q] * invD[i] * invD[i];
-  }
   return out;
 }
 
@@ -191,7 +185,8 @@ Real computeSdpdForces(const Kernel& kernel, const SdpdPairParams& params, const
   for (int a = 0; a < 3; ++a) std::fill(p.f[a].begin(), p.f[a].begin() + static_cast<std::ptrdiff_t>(nl), 0.0);
   if (virial) virial->reset(nl);
   Real* invD = scratchField(p, "sdpd_inverse_density");
-  const Real* pOverD2 = pressureOverD2(p, pressure, invD);
+  const Real* scalar = scalarPressureOverD2(p, invD);
+  const Real* pOverD2 = pressure == SdpdPressure::scalar ? scalar : tensorPressureOverD2(p, invD);
   const PairTargets targets = PairTargets::forces(p, virial);
   return std::visit(
       [&](const auto& k) {
@@ -200,7 +195,7 @@ Real computeSdpdForces(const Kernel& kernel, const SdpdPairParams& params, const
             [&](auto withWalls, auto tensor) {
               using P = std::conditional_t<decltype(tensor)::value, PressureTensor, Real>;
               const SdpdForceFormula<K, decltype(withWalls)::value, P> formula(SdpdPair<K>(k, params, noise), p, invD,
-                                                                               pOverD2, walls.data());
+                                                                               pOverD2, scalar, walls.data());
               return runPairPass(cells, formula, targets).virial;
             },
             !walls.empty(), pressure == SdpdPressure::tensor);

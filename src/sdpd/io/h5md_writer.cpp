@@ -18,6 +18,7 @@
 #include "sdpd/particles/particle_store.hpp"
 #include "sdpd/particles/structure_fields.hpp"
 #include "sdpd/polymers/bond_topology.hpp"
+#include "sdpd/viscoelastic/conformation_parts.hpp"
 
 namespace sdpd {
 namespace {
@@ -29,23 +30,26 @@ struct FieldDef {
   const char* name;
   const char* element;
   Storage storage;
-  bool vector;  // D components, else 1
+  int components;  // 0: D (a vector)
   Real (*value)(const ParticleStore& p, std::size_t i, int c);
 };
 
 const FieldDef kFields[] = {
-    {"position", "position", Storage::Series, true,
+    {"position", "position", Storage::Series, 0,
      [](const ParticleStore& p, std::size_t i, int c) { return p.r[c][i]; }},
-    {"velocity", "velocity", Storage::Series, true,
+    {"velocity", "velocity", Storage::Series, 0,
      [](const ParticleStore& p, std::size_t i, int c) { return p.v[c][i]; }},
-    {"force", "force", Storage::Series, true, [](const ParticleStore& p, std::size_t i, int c) { return p.f[c][i]; }},
-    {"density", "density", Storage::Series, false,
+    {"force", "force", Storage::Series, 0, [](const ParticleStore& p, std::size_t i, int c) { return p.f[c][i]; }},
+    {"density", "density", Storage::Series, 1,
      [](const ParticleStore& p, std::size_t i, int) { return p.density(i); }},
-    {"pressure", "pressure", Storage::Series, false,
+    {"pressure", "pressure", Storage::Series, 1,
      [](const ParticleStore& p, std::size_t i, int) { return p.pressure[i]; }},
-    {"mass", "mass", Storage::FixedReal, false, [](const ParticleStore& p, std::size_t i, int) { return p.mass[i]; }},
-    {"id", "id", Storage::FixedInt, false, nullptr},
-    {"type", "species", Storage::FixedInt, false, nullptr},
+    {"mass", "mass", Storage::FixedReal, 1, [](const ParticleStore& p, std::size_t i, int) { return p.mass[i]; }},
+    {"id", "id", Storage::FixedInt, 1, nullptr},
+    {"type", "species", Storage::FixedInt, 1, nullptr},
+    // [viscoelastic]: c as xx, yy, zz, xy, xz, yz (also in 2D)
+    {"conformation", "conformation", Storage::Series, 6,
+     [](const ParticleStore& p, std::size_t i, int c) { return (*p.field(kConformationField))[6 * i + static_cast<std::size_t>(c)]; }},
 };
 
 const FieldDef& fieldDef(const std::string& name) {
@@ -137,7 +141,12 @@ struct H5mdWriter::Impl {
     xmfPath = (std::filesystem::path(dir) / (name + ".xmf")).string();
     for (const auto& f : fields) defs.push_back(&fieldDef(f));
   }
-  int components(const FieldDef& f) const { return f.vector ? dim : 1; }
+  int components(const FieldDef& f) const { return f.components == 0 ? dim : f.components; }
+  // Whether its values have a component axis ([frames][N][components]).
+  static bool multi(const FieldDef& f) { return f.components != 1; }
+  // Its XDMF attribute type: the conformation tensor's order (xx, yy, zz, xy, xz, yz) is not XDMF's
+  // Tensor6 (xx, xy, xz, yy, yz, zz), so it goes as a plain 6-column Matrix.
+  static const char* xdmfType(const FieldDef& f) { return f.components == 0 ? "Vector" : multi(f) ? "Matrix" : "Scalar"; }
   std::string path(const FieldDef& f) const { return kGroup + "/" + f.element; }
 
   void openSeries() {
@@ -197,9 +206,9 @@ struct H5mdWriter::Impl {
         h5::writeRows<std::int32_t>(h5::createDataset<std::int32_t>(root, g, {n}).get(), {}, rows, species);
       } else {
         std::vector<hsize_t> item{n}, chunk{1, chunkParticles};
-        if (f->vector) {
-          item.push_back(static_cast<hsize_t>(dim));
-          chunk.push_back(static_cast<hsize_t>(dim));
+        if (multi(*f)) {
+          item.push_back(static_cast<hsize_t>(components(*f)));
+          chunk.push_back(static_cast<hsize_t>(components(*f)));
         }
         h5::createSeries<Real>(root, g + "/value", item, chunk);
         h5::createSeries<std::int64_t>(root, g + "/step", {}, {1024});
@@ -298,9 +307,9 @@ struct H5mdWriter::Impl {
       for (const Series& s : series) {
         const auto c = static_cast<hsize_t>(s.comps);
         const std::vector<hsize_t> start =
-            s.def->vector ? std::vector<hsize_t>{k, first, 0} : std::vector<hsize_t>{k, first};
+            multi(*s.def) ? std::vector<hsize_t>{k, first, 0} : std::vector<hsize_t>{k, first};
         const std::vector<hsize_t> count =
-            s.def->vector ? std::vector<hsize_t>{1, rows, c} : std::vector<hsize_t>{1, rows};
+            multi(*s.def) ? std::vector<hsize_t>{1, rows, c} : std::vector<hsize_t>{1, rows};
         sums.push_back(particleSum(ids, h5::readBlock<Real>(s.value.get(), start, count), s.comps));
       }
     comm.sumModulo(sums);
@@ -381,7 +390,7 @@ struct H5mdWriter::Impl {
                            slab(g + "/value", k, dim, true));
         } else if (f->storage == Storage::Series) {
           x += fmt::format("    <Attribute Name=\"{}\" AttributeType=\"{}\" Center=\"Node\">{}</Attribute>\n", f->name,
-                           f->vector ? "Vector" : "Scalar", slab(g + "/value", k, components(*f), f->vector));
+                           xdmfType(*f), slab(g + "/value", k, components(*f), multi(*f)));
         } else {
           const bool real = f->storage == Storage::FixedReal;
           const bool id = std::string(f->name) == "id";

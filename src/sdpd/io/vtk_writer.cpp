@@ -4,6 +4,8 @@
 
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <iterator>
 #include <regex>
 #include <unordered_map>
 
@@ -11,6 +13,7 @@
 #include "sdpd/particles/particle_store.hpp"
 #include "sdpd/particles/structure_fields.hpp"
 #include "sdpd/polymers/bond_topology.hpp"
+#include "sdpd/viscoelastic/conformation_parts.hpp"
 
 namespace sdpd {
 
@@ -51,22 +54,42 @@ std::vector<std::array<std::size_t, 2>> bondLines(const ParticleStore& p) {
 
 }  // namespace
 
-// The point arrays of a snapshot: name, VTK type, components.
-struct ArrayInfo {
+// A point array of a snapshot: name, VTK type, components and how component c of point i is written.
+struct PointArray {
   const char* name;
   const char* type;
   int comps;
+  std::function<void(std::string&, std::size_t, int)> put;
 };
-constexpr ArrayInfo kPointData[] = {
-    {"velocity", "Float64", 3}, {"density", "Float64", 1}, {"pressure", "Float64", 1},
-    {"type", "Int32", 1},       {"id", "Int64", 1},        {"molecule", "Int64", 1},
-};
-// The point arrays of p: all but "molecule" where p has no molecules.
-std::size_t pointArrays(bool molecules) { return molecules ? std::size(kPointData) : std::size(kPointData) - 1; }
+
+template <class Get>
+PointArray pointArray(const char* name, const char* type, int comps, Get get) {
+  return {name, type, comps, [get](std::string& out, std::size_t i, int c) { fmt::format_to(std::back_inserter(out), "{} ", get(i, c)); }};
+}
+
+// ParaView reads a 6-component array as a symmetric tensor in the order xx, yy, zz, xy, yz, xz.
+constexpr int kParaViewSymmetric[6] = {0, 1, 2, 3, 5, 4};
+
+// The point arrays of p: velocity, density, pressure, type and id, then those of its named fields: the
+// molecule of each bead of a chain, the conformation tensor of a viscoelastic fluid.
+std::vector<PointArray> pointArrays(const ParticleStore& p) {
+  std::vector<PointArray> a = {
+      pointArray("velocity", "Float64", 3, [&p](std::size_t i, int c) { return p.v[c][i]; }),
+      pointArray("density", "Float64", 1, [&p](std::size_t i, int) { return p.density(i); }),
+      pointArray("pressure", "Float64", 1, [&p](std::size_t i, int) { return p.pressure[i]; }),
+      pointArray("type", "Int32", 1, [&p](std::size_t i, int) { return static_cast<int>(p.type[i]); }),
+      pointArray("id", "Int64", 1, [&p](std::size_t i, int) { return p.id[i]; }),
+  };
+  if (const auto* molecule = p.field<std::int64_t>(kMoleculeField))
+    a.push_back(pointArray("molecule", "Int64", 1, [molecule](std::size_t i, int) { return (*molecule)[i]; }));
+  if (const auto* c = p.field(kConformationField))
+    a.push_back(pointArray("conformation", "Float64", 6,
+                           [c](std::size_t i, int k) { return (*c)[6 * i + static_cast<std::size_t>(kParaViewSymmetric[k])]; }));
+  return a;
+}
 
 std::string vtpText(const ParticleStore& p) {
   const std::size_t n = p.nLocal();
-  const auto* molecule = p.field<std::int64_t>(kMoleculeField);
   const std::vector<std::array<std::size_t, 2>> lines = bondLines(p);
   std::string out =
       "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"0.1\" byte_order=\"LittleEndian\">\n";
@@ -75,13 +98,16 @@ std::string vtpText(const ParticleStore& p) {
   out += "      <Points>\n";
   appendArray(out, "Float64", "position", 3, n, [&](std::size_t i, int c) { return p.r[c][i]; });
   out += "      </Points>\n      <PointData Scalars=\"density\" Vectors=\"velocity\">\n";
-  auto array = [&](const ArrayInfo& a, auto get) { appendArray(out, a.type, a.name, a.comps, n, get); };
-  array(kPointData[0], [&](std::size_t i, int c) { return p.v[c][i]; });
-  array(kPointData[1], [&](std::size_t i, int) { return p.density(i); });
-  array(kPointData[2], [&](std::size_t i, int) { return p.pressure[i]; });
-  array(kPointData[3], [&](std::size_t i, int) { return static_cast<int>(p.type[i]); });
-  array(kPointData[4], [&](std::size_t i, int) { return p.id[i]; });
-  if (molecule) array(kPointData[5], [&](std::size_t i, int) { return (*molecule)[i]; });
+  for (const PointArray& a : pointArrays(p)) {
+    out += fmt::format("        <DataArray type=\"{}\" Name=\"{}\" NumberOfComponents=\"{}\" format=\"ascii\">\n",
+                       a.type, a.name, a.comps);
+    for (std::size_t i = 0; i < n; ++i) {
+      out += "          ";
+      for (int c = 0; c < a.comps; ++c) a.put(out, i, c);
+      out += '\n';
+    }
+    out += "        </DataArray>\n";
+  }
   out += "      </PointData>\n      <Verts>\n";
   appendArray(out, "Int64", "connectivity", 1, n, [](std::size_t i, int) { return i; });
   appendArray(out, "Int64", "offsets", 1, n, [](std::size_t i, int) { return i + 1; });
@@ -93,15 +119,15 @@ std::string vtpText(const ParticleStore& p) {
   return out;
 }
 
-std::string pvtpText(const std::string& piecePrefix, int ranks, bool molecules) {
+std::string pvtpText(const std::string& piecePrefix, int ranks, const ParticleStore& p) {
   std::string out =
       "<?xml version=\"1.0\"?>\n<VTKFile type=\"PPolyData\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
       "  <PPolyData GhostLevel=\"0\">\n"
       "    <PPoints>\n      <PDataArray type=\"Float64\" Name=\"position\" NumberOfComponents=\"3\"/>\n"
       "    </PPoints>\n    <PPointData Scalars=\"density\" Vectors=\"velocity\">\n";
-  for (std::size_t k = 0; k < pointArrays(molecules); ++k)
-    out += fmt::format("      <PDataArray type=\"{}\" Name=\"{}\" NumberOfComponents=\"{}\"/>\n", kPointData[k].type,
-                       kPointData[k].name, kPointData[k].comps);
+  for (const PointArray& a : pointArrays(p))
+    out += fmt::format("      <PDataArray type=\"{}\" Name=\"{}\" NumberOfComponents=\"{}\"/>\n", a.type, a.name,
+                       a.comps);
   out += "    </PPointData>\n";
   for (int r = 0; r < ranks; ++r) out += fmt::format("    <Piece Source=\"{}_r{}.vtp\"/>\n", piecePrefix, r);
   out += "  </PPolyData>\n</VTKFile>\n";
@@ -125,7 +151,7 @@ void VtkSeriesWriter::write(const ParticleStore& p, long step, double time) {
     file = fmt::format("snapshots/{}.pvtp", stem);
     if (comm_.isRoot())
       writeFileAtomically((dir / file).string(),
-                          pvtpText(stem, comm_.size(), p.field<std::int64_t>(kMoleculeField) != nullptr));
+                          pvtpText(stem, comm_.size(), p));
   } else {
     writeFileAtomically((dir / file).string(), vtpText(p));
   }

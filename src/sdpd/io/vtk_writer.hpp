@@ -35,8 +35,8 @@ class VtkSeriesWriter {
 // The .vtp text of the local particles, with the bonds whose two beads are local and in the same
 // periodic image as lines (a piece under MPI leaves out the bonds to other ranks' pieces).
 std::string vtpText(const ParticleStore& p);
-// The .pvtp text of the pieces `NAME_STEP_r0.vtp` ... for `ranks` ranks (`molecules`: the pieces have the
-// molecule array).
-std::string pvtpText(const std::string& piecePrefix, int ranks, bool molecules);
+// The .pvtp text of the pieces `NAME_STEP_r0.vtp` ... for `ranks` ranks, whose point arrays are those of p
+// (every rank's store has the same fields).
+std::string pvtpText(const std::string& piecePrefix, int ranks, const ParticleStore& p);
 
 }  // namespace sdpd

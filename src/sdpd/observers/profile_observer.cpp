@@ -16,10 +16,18 @@ namespace {
 
 using Dims = CheckpointGroup::Dims;
 
-// A bin's StressSums as 45 numbers: the kinetic sum, then the pair virial of each force part (9 each).
-// Checkpoints written before the bond part hold 36 (no bond part: zero).
+// A bin's StressSums as 54 numbers: the kinetic sum, then the pair virial of each force part (9 each, in
+// the order of ForcePart). Checkpoints written before the elastic part hold 45 (conservative, dissipative,
+// random, bond), those written before the bond part 36 (conservative, dissipative, random): the parts they
+// lack are zero.
 constexpr unsigned long long kStressSums = 9 * (1 + kForceParts);
-constexpr unsigned long long kStressSumsWithoutBonds = 9 * (1 + kPairForceParts);
+// The force parts of a checkpoint's stress sums of `width` numbers per bin, in their order.
+std::vector<ForcePart> storedParts(unsigned long long width) {
+  using enum ForcePart;
+  if (width == 36) return {conservative, dissipative, random};
+  if (width == 45) return {conservative, dissipative, random, bond};
+  return {conservative, dissipative, random, elastic, bond};
+}
 
 std::vector<Real> flatten(const std::vector<Vec3>& v) {
   std::vector<Real> out;
@@ -46,12 +54,13 @@ std::vector<Real> flatten(const std::vector<StressSums>& v) {
 
 // The StressSums of `bins` bins of `width` numbers each.
 std::vector<StressSums> stressSums(const std::vector<Real>& flat, std::size_t bins, std::size_t width) {
+  const std::vector<ForcePart> parts = storedParts(width);
   std::vector<StressSums> out(bins);
   for (std::size_t k = 0; k < bins; ++k) {
     const Real* x = flat.data() + k * width;
     std::copy(x, x + 9, out[k].kinetic.begin());
-    for (std::size_t s = 0; 9 * (s + 2) <= width; ++s)
-      std::copy(x + 9 * (s + 1), x + 9 * (s + 2), out[k].virial[s].begin());
+    for (std::size_t s = 0; s < parts.size(); ++s)
+      std::copy(x + 9 * (s + 1), x + 9 * (s + 2), out[k].virial[static_cast<std::size_t>(parts[s])].begin());
   }
   return out;
 }
@@ -68,8 +77,9 @@ std::optional<Profile::Sums> sumsOf(const CheckpointGroup& g, int axis, int bins
   s.mv = vectors(g.reals("mv", {nb, 3}));
   s.mv2 = vectors(g.reals("mv2", {nb, 3}));
   if (!g.has("stress")) return std::nullopt;  // written before the binned stress
-  const unsigned long long width =
-      g.dims("stress") == Dims{nb, kStressSumsWithoutBonds} ? kStressSumsWithoutBonds : kStressSums;
+  unsigned long long width = kStressSums;
+  for (unsigned long long older : {36ULL, 45ULL})
+    if (g.dims("stress") == Dims{nb, older}) width = older;
   s.stress = stressSums(g.reals("stress", {nb, width}), nb, width);
   return s;
 }

@@ -4,6 +4,7 @@
 
 #include "sdpd/config/case_config.hpp"
 #include "sdpd/observers/checkpoint_writer.hpp"
+#include "sdpd/observers/conformation_log.hpp"
 #include "sdpd/observers/green_kubo_observer.hpp"
 #include "sdpd/observers/particle_outputs.hpp"
 #include "sdpd/observers/polymer_observer.hpp"
@@ -15,6 +16,7 @@ namespace sdpd {
 
 void addObservers(ObserverList& list, const CaseConfig& c, Real dt) {
   list.add(std::make_unique<ThermoLog>(c));
+  if (c.viscoelastic.enabled) list.add(std::make_unique<ConformationLog>(c));
   if (c.snapshotEvery > 0) list.add(std::make_unique<VtkSnapshots>(c));
   ProfileSampler* profile = nullptr;
   if (c.profile.enabled) profile = &static_cast<ProfileSampler&>(list.add(std::make_unique<ProfileSampler>(c)));

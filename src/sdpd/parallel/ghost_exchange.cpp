@@ -65,13 +65,12 @@ void GhostExchange::build(const Box& box, const Decomposition& d, const Communic
 }
 
 void GhostExchange::refresh(const Communicator& comm, const FieldSet& fields, ParticleStore& p) {
-  const bool withVelocity = fields.contains("v0", FieldPolicy::Persistent);  // copies of another rank's v_x
   for (AxisStep& s : steps_) {
     if (s.local)
       p.refreshGhosts(fields, s.first, s.last);
     else {
       exchange(comm, fields, s, false, p);
-      if (withVelocity) p.addShearVelocity(s.first, s.last);
+      p.addShearVelocity(fields, s.first, s.last);  // copies of another rank's velocities
     }
   }
 }

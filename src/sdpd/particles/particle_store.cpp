@@ -155,11 +155,33 @@ void ParticleStore::refreshGhosts(const FieldSet& fields, std::size_t from, std:
     if (fields.contains(info.name, info.policy))
       copyRows(array, static_cast<std::size_t>(info.components), ghostSource, from, to);
   });
-  if (fields.contains("v0", FieldPolicy::Persistent)) addShearVelocity(from, to);
+  addShearVelocity(fields, from, to);
 }
 
-void ParticleStore::addShearVelocity(std::size_t from, std::size_t to) {
-  for (std::size_t g = from; g < to; ++g) v[0][g] += ghostShearVelocity[g];
+void ParticleStore::addShearVelocity(const FieldSet& fields, std::size_t from, std::size_t to) {
+  if (fields.contains("v0", FieldPolicy::Persistent))
+    for (std::size_t g = from; g < to; ++g) v[0][g] += ghostShearVelocity[g];
+  for (auto& [name, nf] : named_) {
+    if (!nf.info.velocity || !fields.contains(name, nf.info.policy)) continue;
+    std::vector<Real>& a = std::get<Column<Real>>(nf.column).data;
+    const auto c = static_cast<std::size_t>(nf.info.components);
+    for (std::size_t g = from; g < to; ++g) a[c * g] += ghostShearVelocity[g];
+  }
+}
+
+void ParticleStore::slideVelocity(std::size_t g, Real dv) {
+  v[0][g] += dv;
+  ghostShearVelocity[g] += dv;
+  for (auto& [name, nf] : named_)
+    if (nf.info.velocity)
+      std::get<Column<Real>>(nf.column).data[static_cast<std::size_t>(nf.info.components) * g] += dv;
+}
+
+void ParticleStore::markVelocity(const std::string& name) {
+  const auto it = named_.find(name);
+  if (it == named_.end() || !std::holds_alternative<Column<Real>>(it->second.column))
+    throw std::logic_error("ParticleStore::markVelocity: no Real field '" + name + "'");
+  it->second.info.velocity = true;
 }
 
 void ParticleStore::reorder(const std::vector<std::uint32_t>& order) {

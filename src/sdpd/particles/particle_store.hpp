@@ -74,6 +74,7 @@ struct FieldInfo {
   FieldPolicy policy = FieldPolicy::Persistent;
   bool ghost = false;  // ghosts carry it from their build (ghostBuildFields, parallel/particle_buffer.hpp)
   bool core = false;   // a named member of ParticleStore; false: added with addField
+  bool velocity = false;  // a velocity (x first): Lees-Edwards images add their shear velocity to x
   bool operator==(const FieldInfo&) const = default;
 };
 
@@ -130,8 +131,13 @@ class ParticleStore {
   void refreshGhosts(const FieldSet& fields, std::size_t from, std::size_t to);
   // The same for every ghost (a serial store, whose ghosts are all images).
   void refreshGhosts(const FieldSet& fields) { refreshGhosts(fields, nLocal_, size()); }
-  // v_x += the shear velocity of each ghost in [from, to).
-  void addShearVelocity(std::size_t from, std::size_t to);
+  // v_x, and the x component of each named velocity field, of `fields` += the shear velocity of each ghost
+  // in [from, to).
+  void addShearVelocity(const FieldSet& fields, std::size_t from, std::size_t to);
+  // Ghost g slides: its v_x, the x components of the named velocity fields and its shear velocity += dv.
+  void slideVelocity(std::size_t g, Real dv);
+  // Marks the named Real field `name` (x component first) as a velocity (FieldInfo::velocity).
+  void markVelocity(const std::string& name);
   // Reorders the local particles: new index k holds old particle order[k] (no ghosts may exist).
   // `order` may list fewer particles than there are: the others are removed (migration to another rank).
   void reorder(const std::vector<std::uint32_t>& order);
