@@ -1,6 +1,6 @@
 """Series solutions of the start-up channel flows between no-slip plates at y = 0 and y = L
-(Morris, Fox & Zhu 1997) and of the start-up of shear in a Lees-Edwards box; the same series as
-tests/validation/analytic_flows.hpp. t = inf: steady."""
+(Morris, Fox & Zhu 1997; Oldroyd-B: Waters & King 1970) and of the start-up of shear in a Lees-Edwards
+box; the same series as tests/validation/analytic_flows.hpp. t = inf: steady."""
 import math
 
 import numpy as np
@@ -46,3 +46,32 @@ def lees_edwards_startup(y, t, rate, nu, height):
         if term < 1e-15 * abs(rate) * height:
             break
     return v
+
+
+def waters_king(y, t, elasticity, beta):
+    """Start-up Poiseuille flow of an Oldroyd-B fluid in wall units (y/L, t eta0/(rho L^2), u/U0), E = elasticity:
+    u = 4y(1-y) - 32 sum_N [sin(n y)/n^3] e^{-a t/(2E)} [cosh(b t/(2E)) + (g/b) sinh(b t/(2E))],
+    n = (2N-1) pi, a = 1 + beta E n^2, b = sqrt(a^2 - 4 E n^2), g = 1 + (beta - 2) E n^2 (cos, sin where
+    a^2 < 4 E n^2); summed until 32/n^3 < 1e-10 (the slow branch does not decay with n)."""
+    y = np.asarray(y, dtype=float)
+    u = 4 * y * (1 - y)
+    if math.isinf(t):
+        return u
+    x = t / (2 * elasticity)
+    n_index = 1
+    while True:
+        n = (2 * n_index - 1) * math.pi
+        a = 1 + beta * elasticity * n * n
+        g = 1 + (beta - 2) * elasticity * n * n
+        disc = a * a - 4 * elasticity * n * n
+        if disc >= 0:
+            b = math.sqrt(disc)
+            up, down = math.exp((b - a) * x), math.exp(-(a + b) * x)
+            shape = 0.5 * (up + down) + (0.5 * g / b * (up - down) if b > 0 else g * x * math.exp(-a * x))
+        else:
+            b = math.sqrt(-disc)
+            shape = math.exp(-a * x) * (math.cos(b * x) + g / b * math.sin(b * x))
+        u = u - 32 / n ** 3 * shape * np.sin(n * y)
+        if 32 / n ** 3 < 1e-10:
+            return u
+        n_index += 1

@@ -4,11 +4,13 @@
 // centreline velocity is U0 = rho g L^2/(8 eta0) = 1 and t~ = t, u~ = u. Tait EOS with c0 = 30 (the
 // overshoot reaches 3.25 U0: Ma <= 0.11), kT = 0, quintic kernel at 3 Delta, the corrected velocity
 // gradient; the wall particles carry the conformation of the fluid next to them.
-// Background pressure P_b = 100 = rho0 c0^2/9: near the walls the flow stretches the dumbbells to
-// c_xx ~ 2 (tau gamma_dot)^2 ~ 600 (E = 1.375: Wi ~ 18 at the peak), so Pi_xx = P - tau_xx turns
-// tensile and the particles clump (the tensile instability of SPH): with P_b = 1 the run broke up at
-// t~ = 0.85, with P_b = 20 at 1.3; P_b = 100 ran to t~ = 3 and more. A larger P_b locks the kT = 0
-// lattice rows (P_b = 300: the peak 3 % low).
+// The background pressure follows the largest elastic tension: near the walls the flow stretches the
+// dumbbells to c_xx ~ 2 (tau gamma_dot_w)^2 (gamma_dot_w ~ 4 u_peak/L), so Pi_xx = P - tau_xx turns
+// tensile and the particles clump (the tensile instability of SPH) unless P_b is about a tenth of
+// tau_xx,max = 2 G (tau gamma_dot_w)^2: E = 1.375 (tau_xx,max ~ 420) broke up at t~ = 0.85 with P_b = 1
+// and at 1.3 with P_b = 20, and ran past t~ = 3 with 50 or 100. A P_b much larger than rho U^2 locks the
+// kT = 0 lattice rows instead: E = 0.5 (tau_xx,max ~ 70) peaked at t~ = 0.394 with P_b = 20 and at
+// 0.381 with 100 (series 0.398), E = 1.375 3 % low with 300. So P_b = 50, 10, 1 for E = 1.375, 0.5, 0.1.
 // Checked: the centreline velocity (the two middle rows) against time, its overshoot amplitude and
 // time within 2 % (measured and reference taken alike from the samples, the peak refined by a parabola
 // through the three highest), the profiles at t~ = 0.25, 0.5, 1 within 3 % (L2 error over the rows
@@ -33,6 +35,7 @@ namespace {
 
 struct WatersKingCase {
   double E, beta;
+  double backgroundPressure;
   int across = 40;
 };
 
@@ -49,7 +52,7 @@ spacing = {dx:.17g}
 density = 1.0
 shear_viscosity = {etaS:.17g}
 kT = 0.0
-eos = {{ type = "tait", sound_speed = 30.0, background_pressure = 100.0 }}
+eos = {{ type = "tait", sound_speed = 30.0, background_pressure = {pb:.17g} }}
 [kernel]
 type = "quintic"
 cutoff = {rc:.17g}
@@ -66,7 +69,7 @@ relaxation_time = {tau:.17g}
 polymer_viscosity = {etaP:.17g}
 )",
                      fmt::arg("thin", thin), fmt::arg("dx", dx), fmt::arg("etaS", w.beta), fmt::arg("rc", 3 * dx),
-                     fmt::arg("tau", w.E), fmt::arg("etaP", 1 - w.beta));
+                     fmt::arg("tau", w.E), fmt::arg("etaP", 1 - w.beta), fmt::arg("pb", w.backgroundPressure));
 }
 
 // The time and value of the largest sample, refined by a parabola through it and its neighbours.
@@ -161,11 +164,12 @@ TEST(WatersKingSeries, MatchesTabulatedCentrelineValues) {
 }
 
 // Quick: the oscillatory case E = 1.375, beta = 1/11 to t = 1.2 (past the overshoot at 0.605).
-TEST(WatersKing2D, OscillatoryStartupMatchesSeries) { checkWatersKing({{1.375, 1.0 / 11}}, 1.2); }
+TEST(WatersKing2D, OscillatoryStartupMatchesSeries) { checkWatersKing({{1.375, 1.0 / 11, 50}}, 1.2); }
 
-// Full: the three sets of the issue at 40 across, and E = 1.375 at 20 and 80 across (resolution study).
+// Full: the three sets of the issue at 40 across to t = 3, and E = 1.375 at 20 and 80 across (resolution study).
 TEST(WatersKing2DFull, ThreeElasticityNumbersAndResolution) {
-  checkWatersKing({{1.375, 1.0 / 11}, {0.5, 0.1}, {0.1, 0.1}, {1.375, 1.0 / 11, 20}, {1.375, 1.0 / 11, 80}}, 1.2);
+  checkWatersKing({{1.375, 1.0 / 11, 50}, {0.5, 0.1, 10}, {0.1, 0.1, 1}, {1.375, 1.0 / 11, 50, 20}, {1.375, 1.0 / 11, 50, 80}},
+                  3);
 }
 
 }  // namespace
