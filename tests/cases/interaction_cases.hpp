@@ -36,7 +36,13 @@ inline const std::vector<InteractionCase>& interactionCases() {
        "viscoelastic/equilibrium_2d.toml",
        {"system.box=[12.0,12.0]", "lees_edwards.shear_rate=0.05"},
        {"system.box=[64.0,64.0]", "lees_edwards.shear_rate=0.05"}},
-      {"oldroyd_b_sheared", "viscoelastic/startup_shear_3d.toml", {"system.box=[8.0,8.0,8.0]"}, {"system.box=[16.0,16.0,16.0]"}},
+      // Sheared from rest (no streaming profile at t = 0): the flow develops from the sliding faces, so the
+      // forces are those of a real flow (in homogeneous shear they vanish to round-off, which no two
+      // decompositions sum alike).
+      {"oldroyd_b_sheared",
+       "viscoelastic/startup_shear_3d.toml",
+       {"system.box=[8.0,8.0,8.0]", "lees_edwards.initial_profile=false"},
+       {"system.box=[16.0,16.0,16.0]", "lees_edwards.initial_profile=false"}},
   };
   return cases;
 }
