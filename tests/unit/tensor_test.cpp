@@ -115,4 +115,15 @@ TEST(TypePairTable, SetKeepsTheTableSymmetric) {
 }
 
 }  // namespace
+// det of a symmetric tensor: the product of the diagonal for a diagonal one, and the triple product of the
+// columns of its matrix otherwise.
+TEST(SymTensor3, Determinant) {
+  EXPECT_EQ(determinant(SymTensor3::identity()), 1.0);
+  EXPECT_EQ(determinant(SymTensor3{{2, 3, 4, 0, 0, 0}}), 24.0);
+  const SymTensor3 a{{1.5, 1.2, 0.9, 0.3, -0.2, 0.4}};
+  const Mat3 m = toMat3(a);
+  const Vec3 c0{m(0, 0), m(1, 0), m(2, 0)}, c1{m(0, 1), m(1, 1), m(2, 1)}, c2{m(0, 2), m(1, 2), m(2, 2)};
+  EXPECT_NEAR(determinant(a), dot(c0, cross(c1, c2)), 1e-14);
+}
+
 }  // namespace sdpd

@@ -106,6 +106,10 @@ struct SymTensor3 {
 };
 
 constexpr Real trace(const SymTensor3& a) { return a.s[0] + a.s[1] + a.s[2]; }
+constexpr Real determinant(const SymTensor3& a) {
+  return a(0, 0) * (a(1, 1) * a(2, 2) - a(1, 2) * a(1, 2)) - a(0, 1) * (a(0, 1) * a(2, 2) - a(1, 2) * a(0, 2)) +
+         a(0, 2) * (a(0, 1) * a(1, 2) - a(1, 1) * a(0, 2));
+}
 // The full matrix of a symmetric tensor, and the symmetric part (A + A^T)/2 of a matrix.
 constexpr Mat3 toMat3(const SymTensor3& a) {
   Mat3 out;

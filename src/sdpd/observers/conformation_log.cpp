@@ -27,12 +27,6 @@ struct ConformationSample {
   Real meanXx2 = 0, meanXy2 = 0, minDet = 0;
 };
 
-Real det(const SymTensor3& c) {
-  const Mat3 m = toMat3(c);
-  return m(0, 0) * (m(1, 1) * m(2, 2) - m(1, 2) * m(2, 1)) - m(0, 1) * (m(1, 0) * m(2, 2) - m(1, 2) * m(2, 0)) +
-         m(0, 2) * (m(1, 0) * m(2, 1) - m(1, 1) * m(2, 0));
-}
-
 ConformationSample sample(const System& s, const ViscoelasticParameters& v) {
   const ParticleStore& p = s.particles;
   const std::vector<Real>& c = *p.field(kConformationField);
@@ -46,7 +40,7 @@ ConformationSample sample(const System& s, const ViscoelasticParameters& v) {
     out.stress += elasticStress(ci, v.particleModulus, p.numberDensity[i]) * (1 / p.numberDensity[i]);
     out.meanXx2 += ci.s[0] * ci.s[0];
     out.meanXy2 += ci.s[3] * ci.s[3];
-    negMinDet = std::max(negMinDet, -det(ci));
+    negMinDet = std::max(negMinDet, -determinant(ci));
     count += 1;
   }
   RankReduction r;

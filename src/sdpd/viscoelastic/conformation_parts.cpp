@@ -58,8 +58,6 @@ SymTensor3 noiseIncrement(const PairNoise& gen, std::uint64_t id, const Mat3& L,
 // The message of a conformation tensor that is not positive-definite.
 [[noreturn]] void lostPositiveDefiniteness(const ParticleStore& p, std::size_t i, const SymTensor3& c, long step,
                                            const System& s, const ViscoelasticParameters& v) {
-  const Real det = toMat3(c)(0, 0) * (c(1, 1) * c(2, 2) - c(1, 2) * c(1, 2)) -
-                   c(0, 1) * (c(0, 1) * c(2, 2) - c(1, 2) * c(0, 2)) + c(0, 2) * (c(0, 1) * c(1, 2) - c(1, 1) * c(0, 2));
   const std::string more =
       v.noise ? fmt::format(", or raise the dumbbells per particle N_p = {:.4g} (viscoelastic.polymer_viscosity or "
                             "the lattice spacing; the Wishart noise of few dumbbells leaves the positive-definite "
@@ -70,7 +68,7 @@ SymTensor3 noiseIncrement(const PairNoise& gen, std::uint64_t id, const Mat3& L,
       "the conformation tensor of particle {} at ({:.6g}, {:.6g}, {:.6g}) is no longer positive-definite at step {}: "
       "c = [xx {:.6g}, yy {:.6g}, zz {:.6g}, xy {:.6g}, xz {:.6g}, yz {:.6g}], det c = {:.4g}; reduce time.dt "
       "(dt/tau = {:.4g}){}",
-      p.id[i], p.r[0][i], p.r[1][i], p.r[2][i], step, c.s[0], c.s[1], c.s[2], c.s[3], c.s[4], c.s[5], det,
+      p.id[i], p.r[0][i], p.r[1][i], p.r[2][i], step, c.s[0], c.s[1], c.s[2], c.s[3], c.s[4], c.s[5], determinant(c),
       s.dt / v.tau, more));
 }
 
