@@ -148,8 +148,10 @@ void checkWatersKing(const std::vector<WatersKingCase>& cases, double endTime) {
   curves.write();
 }
 
-// The series against the centreline values of the project's equations sheet (E, beta) = (1.375, 1/11),
-// (0.5, 0.1), (0.1, 0.1) at t = 0.1 ... 5 (4 digits), and its t = 0 and steady limits.
+// The series against tabulated centreline values at (E, beta) = (1.375, 1/11), (0.5, 0.1), (0.1, 0.1) at
+// t = 0.1 ... 5 (4 digits), against the centreline velocities of OpenFOAM-dev's WatersKing utility for its
+// tutorial case (half-width h = 1, nu_p = 1, nu_s = 0.1, lambda = 5: E = 1.375, beta = 1/11; U(t) at
+// t = 1, 2, 5, 10, 20 over its U0 = 2.2727, at t~ = t eta0/(rho (2h)^2) = 0.275 t), and its t = 0 and steady limits.
 TEST(WatersKingSeries, MatchesTabulatedCentrelineValues) {
   const double table[3][7] = {{0.7999, 1.9568, 3.1421, 2.2811, 0.2558, 1.2966, 0.9950},
                               {0.7997, 1.8550, 2.0986, 0.7166, 1.1163, 0.9880, 1.0013},
@@ -159,6 +161,9 @@ TEST(WatersKingSeries, MatchesTabulatedCentrelineValues) {
   for (int s = 0; s < 3; ++s)
     for (int k = 0; k < 7; ++k)
       EXPECT_NEAR(analytic::watersKing(0.5, times[k], sets[s][0], sets[s][1]), table[s][k], 6e-5) << s << " " << k;
+  const double openFoam[5][2] = {{1, 4.8399}, {2, 7.3172}, {5, 2.0061}, {10, 2.6864}, {20, 2.3652}};
+  for (const auto& [t, u] : openFoam)
+    EXPECT_NEAR(analytic::watersKing(0.5, 0.275 * t, 1.375, 1.0 / 11), u / 2.2727, 1e-4) << "t = " << t;
   EXPECT_NEAR(analytic::watersKing(0.3, 0, 1.375, 1.0 / 11), 0, 1e-9);  // the truncated tail
   EXPECT_NEAR(analytic::watersKing(0.3, 200, 0.5, 0.1), 4 * 0.3 * 0.7, 1e-9);
 }
