@@ -160,13 +160,17 @@ TEST(ViscoelasticOscillatoryShearFull, StorageAndLossModuliOverTwoDecades2D) { c
 
 // The fluctuating model at rest: every 10 steps the particle means of c and of c_xx^2, c_xy^2 and the
 // kinetic temperature, with standard errors from 20 blocks (each 20 relaxation times long).
-void fluctuatingEquilibrium(long steps) {
-  const CaseConfig c = parseCase(caseText("viscoelastic/equilibrium_2d.toml"), "equilibrium_2d.toml",
-                                 {fmt::format("time.steps={}", steps)});
+// Also the shear-stress fluctuation of the whole fluid, G(0) = (V/kT) <tau_xy^2> with tau_xy = G <c_xy> over the
+// particles: equal to G at every resolution, since N_p grows with the particle volume (Vazquez-Quesada et al.).
+void fluctuatingEquilibrium(long steps, const std::vector<std::string>& sets = {}) {
+  std::vector<std::string> all = {fmt::format("time.steps={}", steps)};
+  all.insert(all.end(), sets.begin(), sets.end());
+  const CaseConfig c = parseCase(caseText("viscoelastic/equilibrium_2d.toml"), "equilibrium_2d.toml", all);
   Simulation sim(c);
-  const Real np = ViscoelasticParameters::of(c).dumbbells;
+  const ViscoelasticParameters v = ViscoelasticParameters::of(c);
+  const Real np = v.dumbbells, V = sim.fluidVolume();
   for (int k = 0; k < 1000; ++k) sim.step();  // the velocities relax from their Maxwell-Boltzmann start
-  std::vector<Real> xx, yy, xy, varXx, varXy, kT;
+  std::vector<Real> xx, yy, xy, varXx, varXy, kT, g0;
   while (sim.stepIndex() < c.steps) {
     for (int k = 0; k < 10; ++k) sim.step();
     const ConformationMoments m = moments(sim.particles());
@@ -176,14 +180,18 @@ void fluctuatingEquilibrium(long steps) {
     varXx.push_back(m.xx2);
     varXy.push_back(m.xy2);
     kT.push_back(sim.thermo().kineticTemperature / c.kT);
+    const Real tauXy = v.modulus * m.mean.s[3];
+    g0.push_back(V / c.kT * tauXy * tauXy);
   }
   using thermal::blockMean;
   const auto cxx = blockMean(xx, 20), cyy = blockMean(yy, 20), cxy = blockMean(xy, 20);
-  const auto sxx = blockMean(varXx, 20), sxy = blockMean(varXy, 20), t = blockMean(kT, 20);
-  fmt::print("N_p = {}: <c_xx> = {:.5f} +- {:.5f}, <c_yy> = {:.5f} +- {:.5f}, <c_xy> = {:.5f} +- {:.5f}\n"
-             "  N_p Var c_xx / 2 = {:.4f} +- {:.4f}, N_p Var c_xy = {:.4f} +- {:.4f}, T_kin/kT = {:.5f} +- {:.5f}\n",
-             np, cxx.mean, cxx.error, cyy.mean, cyy.error, cxy.mean, cxy.error, np * (sxx.mean - cxx.mean * cxx.mean) / 2,
-             np * sxx.error / 2, np * sxy.mean, np * sxy.error, t.mean, t.error);
+  const auto sxx = blockMean(varXx, 20), sxy = blockMean(varXy, 20), t = blockMean(kT, 20), g = blockMean(g0, 20);
+  fmt::print("Delta = {}, N_p = {}: <c_xx> = {:.5f} +- {:.5f}, <c_yy> = {:.5f} +- {:.5f}, <c_xy> = {:.5f} +- {:.5f}\n"
+             "  N_p Var c_xx / 2 = {:.4f} +- {:.4f}, N_p Var c_xy = {:.4f} +- {:.4f}, T_kin/kT = {:.5f} +- {:.5f}, "
+             "G(0)/G = {:.4f} +- {:.4f}\n",
+             c.spacing, np, cxx.mean, cxx.error, cyy.mean, cyy.error, cxy.mean, cxy.error,
+             np * (sxx.mean - cxx.mean * cxx.mean) / 2, np * sxx.error / 2, np * sxy.mean, np * sxy.error, t.mean, t.error,
+             g.mean / v.modulus, g.error / v.modulus);
   auto within3 = [](const char* q, const thermal::MeanError& m, Real reference) {
     report::expect({.quantity = fmt::format("{} (tolerance: 3 standard errors)", q),
                     .measured = m.mean,
@@ -198,11 +206,17 @@ void fluctuatingEquilibrium(long steps) {
   // <c_xx^2> - <c_xx>^2 with <c_xx> = 1: the variance 2/N_p; <c_xy^2> = 1/N_p.
   within3("⟨c_xx²⟩ = 1 + 2/N_p", sxx, 1 + 2 / np);
   within3("⟨c_xy²⟩ = 1/N_p", sxy, 1 / np);
+  within3("G(0) = (V/k_BT)⟨τ_xy²⟩ of the fluid (reference G)", g, v.modulus);
   report::expectNear("T_kin / k_BT", t.mean, 1, 0.01, t.error);
 }
 
 // Measured (20000 steps, 400 particles, N_p = 100): see docs/viscoelastic.md.
 TEST(ViscoelasticEquilibrium, FluctuatingConformation2D) { fluctuatingEquilibrium(20000); }
+
+// The same fluid (eta_p, tau, kT) at twice the spacing: 100 particles of N_p = 400 dumbbells each, r_c = 3 Delta.
+TEST(ViscoelasticEquilibrium, FluctuatingConformationAtTwiceTheSpacing2D) {
+  fluctuatingEquilibrium(20000, {"lattice.spacing=2.0", "kernel.cutoff=6.0"});
+}
 
 }  // namespace
 }  // namespace sdpd
